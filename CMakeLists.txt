@@ -1,0 +1,44 @@
+cmake_minimum_required(VERSION 3.25)
+project(terrapod VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+add_compile_options(-Wall -Wextra -Wpedantic -Werror=return-type)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(GTest REQUIRED)
+find_package(benchmark REQUIRED)
+find_package(CLI11 REQUIRED)
+
+# One library per folder; the links below are the architecture's dependency graph.
+add_library(terrapod_model
+  src/model/leg_kinematics.cc
+  src/model/robot_model.cc)
+target_include_directories(terrapod_model PUBLIC include)
+target_link_libraries(terrapod_model PUBLIC Eigen3::Eigen)
+
+add_library(terrapod_posture
+  src/posture/rigid_transform.cc
+  src/posture/posture_distance.cc
+  src/posture/optimal_posture.cc
+  src/posture/balances.cc)
+target_link_libraries(terrapod_posture PUBLIC terrapod_model)
+
+add_library(terrapod_controller src/controller.cc)
+target_link_libraries(terrapod_controller PUBLIC terrapod_posture terrapod_model)
+
+add_library(terrapod_io src/io/input_error.cc src/io/yaml_reader.cc src/io/robot_file.cc)
+target_link_libraries(terrapod_io PUBLIC terrapod_model PRIVATE yaml-cpp)
+target_compile_definitions(terrapod_io PUBLIC TERRAPOD_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+add_subdirectory(apps/terrapod)
+
+enable_testing()
+add_subdirectory(tests)
+add_subdirectory(bench)

@@ -1,0 +1,40 @@
+# The README's commands. Each target does its own set-up: install what is missing, configure, build.
+BUILD ?= build
+RELEASE ?= build-release
+JOBS ?= $(shell nproc)
+
+.PHONY: all deps configure build test bench demo format clean
+
+all: build
+
+deps:
+	@scripts/install-deps
+
+$(BUILD)/build.ninja: | deps
+	cmake -S . -B $(BUILD) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo
+
+$(RELEASE)/build.ninja: | deps
+	cmake -S . -B $(RELEASE) -G Ninja -DCMAKE_BUILD_TYPE=Release
+
+configure: deps $(BUILD)/build.ninja
+
+build: configure
+	cmake --build $(BUILD) -j $(JOBS)
+
+test: build
+	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+
+bench: deps $(RELEASE)/build.ninja
+	cmake --build $(RELEASE) -j $(JOBS) --target benchmarks
+	@for b in $(RELEASE)/bench/*_bench; do \
+	  echo "== $$b"; $$b --benchmark_repetitions=5 --benchmark_report_aggregates_only=true || exit 1; \
+	done
+
+demo: build
+	$(BUILD)/apps/terrapod/terrapod posture robots/genghis2.yaml --seed 1
+
+format:
+	clang-format -i $$(git ls-files '*.h' '*.cc')
+
+clean:
+	rm -rf $(BUILD) $(RELEASE)

@@ -1,0 +1,31 @@
+// terrapod: walk a legged robot on difficult terrain (Celaya & Porta's control structure).
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+
+#include "subcommands.h"
+#include "terrapod/io/input_error.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"terrapod: legged locomotion on difficult terrain (Celaya & Porta)"};
+  app.require_subcommand(1);
+  terrapod::cli::AddRobotCommand(app);
+  terrapod::cli::AddPostureCommand(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return 2;
+  } catch (const terrapod::InputError& e) {
+    std::cerr << "terrapod: " << e.what() << "\n";
+    return 2;
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "terrapod: " << e.what() << "\n";
+    return 2;
+  }
+  return 0;
+}

@@ -1,0 +1,35 @@
+// `terrapod robot ROBOT`: load and check a robot file, and show what the controller sees.
+#include <cstdio>
+#include <string>
+
+#include "subcommands.h"
+#include "terrapod/io/robot_file.h"
+#include "terrapod/posture/balances.h"
+
+namespace terrapod::cli {
+
+void AddRobotCommand(CLI::App& app) {
+  auto* cmd = app.add_subcommand("robot", "Check a robot file and print its legs, ring and reference posture");
+  auto robot_name = std::make_shared<std::string>();
+  cmd->add_option("robot", *robot_name, "A robot in robots/ (e.g. genghis2) or a path to a robot file")
+      ->required();
+  cmd->callback([robot_name] {
+    const RobotModel robot = LoadRobotFile(ResolveRobotPath(*robot_name));
+    const Balances balances(robot, BalanceConfig{});
+    std::printf("%s: %d legs, %.3f kg, body %.3f x %.3f x %.3f m, balances: %s\n",
+                robot.name.c_str(), robot.leg_count, robot.TotalMass(), robot.body.size.x(),
+                robot.body.size.y(), robot.body.size.z(), ToString(balances.method()));
+    std::printf("neighbour ring:");
+    for (int k = 0; k < robot.leg_count; ++k) std::printf(" %d", robot.neighbour_ring[k] + 1);
+    std::printf("\n%-4s %-14s %6s %27s %27s\n", "leg", "name", "joints", "mount [m]",
+                "reference foot [m]");
+    for (int i = 0; i < robot.leg_count; ++i) {
+      const LegModel& leg = robot.legs[i];
+      std::printf("%-4d %-14s %6d   [%7.3f %7.3f %7.3f]   [%7.3f %7.3f %7.3f]\n", i + 1,
+                  leg.name.c_str(), leg.joint_count, leg.p_BM.x(), leg.p_BM.y(), leg.p_BM.z(),
+                  leg.p_BF_reference.x(), leg.p_BF_reference.y(), leg.p_BF_reference.z());
+    }
+  });
+}
+
+}  // namespace terrapod::cli

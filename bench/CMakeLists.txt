@@ -1,0 +1,3 @@
+add_executable(posture_bench posture_bench.cc)
+target_link_libraries(posture_bench PRIVATE terrapod_io terrapod_controller benchmark::benchmark)
+add_custom_target(benchmarks DEPENDS posture_bench)

@@ -1,0 +1,57 @@
+#include "terrapod/controller.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "terrapod/posture/posture_distance.h"
+
+namespace terrapod {
+
+Controller::Controller(const RobotModel& robot, const ControllerConfig& config)
+    : robot_(robot), config_(config), balances_(robot, config.posture) {
+  if (config.levels.terrain || config.levels.movement || config.levels.drive) {
+    throw std::invalid_argument(
+        "only the posture level is implemented so far: switch terrain, movement and drive off");
+  }
+  Reset();
+}
+
+void Controller::Reset() noexcept {
+  state_ = ControllerState{};
+  for (int i = 0; i < robot_.leg_count; ++i) state_.supporting[i] = true;
+}
+
+void Controller::Seed(const SensorFrame& frame) noexcept {
+  // the first command is where the legs are, within their limits
+  state_.command.feet.leg_count = robot_.leg_count;
+  for (int i = 0; i < robot_.leg_count; ++i) {
+    JointAngles q = frame.q[i];
+    for (int j = 0; j < robot_.legs[i].joint_count; ++j) {
+      if (!std::isfinite(q[j])) q[j] = robot_.legs[i].q_reference[j];
+    }
+    ClampToJointLimits(robot_.legs[i], q);
+    state_.command.q[i] = q;
+    state_.command.feet.p_BF[i] = ForwardKinematics(robot_.legs[i], q);
+  }
+  state_.initialized = true;
+}
+
+JointTargets Controller::Step(const SensorFrame& frame, const DriveCommand& /*command*/,
+                              double dt) noexcept {
+  if (!state_.initialized) Seed(frame);
+  if (!(dt > 0.0) || !std::isfinite(dt)) dt = 0.0;  // a bad clock moves nothing
+  state_.time += dt;
+
+  if (config_.levels.posture && dt > 0.0) {
+    state_.last_balance =
+        balances_.Step(state_.command, state_.posture_bias, state_.supporting, dt);
+  }
+  state_.distance_to_reference = Distance(state_.command.feet, balances_.reference());
+
+  JointTargets targets;
+  targets.leg_count = robot_.leg_count;
+  targets.q = state_.command.q;
+  return targets;
+}
+
+}  // namespace terrapod

@@ -1,0 +1,203 @@
+#include "terrapod/posture/balances.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include <Eigen/Cholesky>
+
+namespace terrapod {
+namespace {
+
+// foot displacement of gesture `step` under the 2-joint restriction (eqs. 7 and 13): x and z
+// only, with the reference's y (and, for theta, the reference's x and z as in eq. 13)
+Vec3 RestrictedDisplacement(const Vec6& step, const Vec3& p, const Vec3& r, bool eq13) {
+  const double lever_x = eq13 ? r.z() : p.z();
+  const double lever_z = eq13 ? r.x() : p.x();
+  return Vec3(step[kX] + lever_x * step[kTheta] - r.y() * step[kPhi], 0.0,
+              step[kZ] + r.y() * step[kPsi] - lever_z * step[kTheta]);
+}
+
+}  // namespace
+
+Balances::Balances(const RobotModel& robot, const BalanceConfig& config)
+    : robot_(robot), config_(config), method_(config.method), reference_(ReferencePosture(robot)) {
+  if (method_ == BalanceMethod::kAuto) {
+    method_ = robot.HasTwoJointLegs() ? BalanceMethod::kJointAngles : BalanceMethod::kFull;
+  }
+  for (int i = 0; i < robot.leg_count; ++i) {
+    if (method_ != BalanceMethod::kFull && robot.legs[i].joint_count != 2) {
+      throw std::invalid_argument("the 2-joint balance variants need every leg to have 2 joints");
+    }
+    if (method_ == BalanceMethod::kFull && robot.legs[i].joint_count != 3) {
+      throw std::invalid_argument("the six full balances need every leg to have 3 joints");
+    }
+    if (method_ != BalanceMethod::kFull) levers_[i] = LeversAtReference(robot.legs[i]);
+  }
+}
+
+Vec6 Balances::Gradient(const PostureCommand& command, const Vec6& bias) const noexcept {
+  // The bias displaces the target (the paper: "a displacement of the target position"): the
+  // reference posture is moved by the inverse of the body displacement asked for, so the
+  // balances settle exactly that far from the optimal posture.
+  Posture target = reference_;
+  if (method_ == BalanceMethod::kFull) {
+    const Mat3 R = RotationOf(bias);
+    for (int i = 0; i < robot_.leg_count; ++i) {
+      target.p_BF[i] = R.transpose() * (reference_.p_BF[i] - bias.head<3>());
+    }
+    return DistanceGradient(command.feet, target);
+  }
+  const bool eq13 = method_ == BalanceMethod::kJointAngles;
+  for (int i = 0; i < robot_.leg_count; ++i) {
+    const Vec3& r = reference_.p_BF[i];
+    target.p_BF[i] = r - RestrictedDisplacement(bias, r, r, eq13);
+  }
+  if (!eq13) return DistanceGradientXZ(command.feet, target);
+  // eq. 12, with each foot's offset from the displaced target: d = L alpha + (r - target)
+  std::array<double, kMaxLegs> alpha{}, beta{};
+  for (int i = 0; i < robot_.leg_count; ++i) {
+    const LegModel& leg = robot_.legs[i];
+    const JointAngleLevers& l = levers_[i];
+    const Vec3 shift = reference_.p_BF[i] - target.p_BF[i];
+    alpha[i] = l.sign_alpha * (command.q[i][0] - leg.q_reference[0]) + shift.x() / l.l_alpha;
+    beta[i] = l.sign_beta * (command.q[i][1] - leg.q_reference[1]) + shift.z() / l.l_beta;
+  }
+  return DistanceGradientJointAngles(reference_, alpha, beta, levers_);
+}
+
+Mat6 Balances::Hessian(const PostureCommand& command, const LegMask& moves) const noexcept {
+  // Gauss-Newton: 2 sum_i D_i^T D_i, D_i the 3x6 map from a gesture to foot i's displacement
+  Mat6 h = Mat6::Zero();
+  for (int i = 0; i < robot_.leg_count; ++i) {
+    if (!moves[i]) continue;
+    Eigen::Matrix<double, 3, 6> D;
+    for (int k = 0; k < kDofCount; ++k) D.col(k) = FootDisplacement(Vec6::Unit(k), i, command);
+    h += 2.0 * D.transpose() * D;
+  }
+  return h;
+}
+
+Vec3 Balances::FootDisplacement(const Vec6& step, int leg, const PostureCommand& command) const
+    noexcept {
+  const Vec3& p = command.feet.p_BF[leg];
+  if (method_ == BalanceMethod::kFull) {
+    Vec3 d = Vec3::Zero();
+    for (int k = 0; k < kDofCount; ++k) d += step[k] * GestureDirection(k, p);
+    return d;
+  }
+  return RestrictedDisplacement(step, p, reference_.p_BF[leg],
+                                method_ == BalanceMethod::kJointAngles);
+}
+
+bool Balances::Apply(const PostureCommand& from, const Vec6& step, const LegMask& moves,
+                     double dt, PostureCommand& to) const noexcept {
+  to = from;
+  const Mat3 R = RotationOf(step);
+  for (int i = 0; i < robot_.leg_count; ++i) {
+    if (!moves[i]) continue;
+    const LegModel& leg = robot_.legs[i];
+    const Vec3& p = from.feet.p_BF[i];
+    JointAngles q = from.q[i];
+    switch (method_) {
+      case BalanceMethod::kFull: {
+        const IkResult ik = InverseKinematics(leg, R * p + step.head<3>());
+        if (ik.status != IkStatus::kOk) return false;
+        q = ik.q;
+        break;
+      }
+      case BalanceMethod::kCartesianXZ: {
+        const Vec3 target = p + RestrictedDisplacement(step, p, reference_.p_BF[i], false);
+        const IkResult ik = InverseKinematicsXZ(leg, target, q);
+        if (ik.status != IkStatus::kOk) return false;
+        q = ik.q;
+        break;
+      }
+      default: {
+        // eq. 11 backwards: foot displacement d, h -> joint angle change alpha, beta
+        const Vec3 d = RestrictedDisplacement(step, p, reference_.p_BF[i], true);
+        q[0] += levers_[i].sign_alpha * d.x() / levers_[i].l_alpha;
+        q[1] += levers_[i].sign_beta * d.z() / levers_[i].l_beta;
+        JointAngles limited = q;
+        if (ClampToJointLimits(leg, limited)) return false;
+        break;
+      }
+    }
+    for (int j = 0; j < leg.joint_count; ++j) {
+      if (std::abs(q[j] - from.q[i][j]) > leg.joints[j].max_speed * dt) return false;
+    }
+    to.q[i] = q;
+    to.feet.p_BF[i] = ForwardKinematics(leg, q);
+  }
+  return true;
+}
+
+BalanceTick Balances::Step(PostureCommand& command, const Vec6& bias, const LegMask& moves,
+                           double dt) const noexcept {
+  BalanceTick tick;
+  const Vec6 safe_bias = bias.allFinite() ? bias : Vec6::Zero();
+  tick.gradient = Gradient(command, safe_bias);
+  Mat6 hessian = Hessian(command, moves);
+  for (int k = 0; k < kDofCount; ++k) {
+    if (hessian(k, k) < 1e-12) {  // no moving foot can act along this direction
+      hessian.row(k).setZero();
+      hessian.col(k).setZero();
+      hessian(k, k) = 1.0;
+      tick.gradient[k] = 0.0;
+    }
+  }
+  if (config_.coupled) {
+    tick.step = -dt * config_.rate.cwiseProduct(hessian.ldlt().solve(tick.gradient));
+  } else {
+    tick.step = -dt * config_.rate.cwiseProduct(tick.gradient.cwiseQuotient(hessian.diagonal()));
+  }
+  if (!tick.step.allFinite()) tick.step.setZero();
+  // one speed limit for the whole gesture, so that far from the optimum the balances keep
+  // their proportions (a straight path) instead of the fastest one running ahead
+  double fastest = 0.0;
+  for (int i = 0; i < robot_.leg_count; ++i) {
+    if (moves[i]) fastest = std::max(fastest, FootDisplacement(tick.step, i, command).norm());
+  }
+  if (fastest > config_.max_foot_speed * dt) tick.step *= config_.max_foot_speed * dt / fastest;
+  // a step that would push a leg past a limit is halved until it fits ...
+  PostureCommand moved;
+  const Vec6 wanted = tick.step;
+  for (int attempt = 0; attempt < 3; ++attempt) {
+    if (Apply(command, tick.step, moves, dt, moved)) {
+      command = moved;
+      return tick;
+    }
+    tick.step *= 0.5;
+    tick.status = BalanceStatus::kReduced;
+  }
+  // ... else each balance acts alone if it can, so one leg at its limit stops only the balances
+  // that would push it further
+  tick.step.setZero();
+  for (int k = 0; k < kDofCount; ++k) {
+    if (wanted[k] == 0.0) continue;
+    Vec6 alone = Vec6::Zero();
+    alone[k] = wanted[k];
+    if (Apply(command, alone, moves, dt, moved)) {
+      command = moved;
+      tick.step[k] = wanted[k];
+    }
+  }
+  if (tick.step.isZero()) tick.status = BalanceStatus::kBlocked;
+  return tick;
+}
+
+const char* ToString(BalanceMethod method) {
+  switch (method) {
+    case BalanceMethod::kAuto:
+      return "auto";
+    case BalanceMethod::kFull:
+      return "full";
+    case BalanceMethod::kCartesianXZ:
+      return "cartesian-xz";
+    case BalanceMethod::kJointAngles:
+      return "joint-angles";
+  }
+  return "?";
+}
+
+}  // namespace terrapod

@@ -1,0 +1,87 @@
+#include "terrapod/controller.h"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "posture/posture_test_support.h"
+#include "terrapod/posture/posture_distance.h"
+
+namespace terrapod {
+namespace {
+
+using testing::ShippedRobot;
+
+SensorFrame FrameFromAngles(const RobotModel& robot, const std::array<JointAngles, kMaxLegs>& q) {
+  SensorFrame frame;
+  frame.leg_count = robot.leg_count;
+  frame.q = q;
+  return frame;
+}
+
+// Closed loop with perfect servos: each tick the robot reports the angles it was sent.
+TEST(Controller, PostureLevelAloneReachesTheOptimalPosture) {
+  const RobotModel robot = ShippedRobot("hexapod3");
+  Controller controller(robot, ControllerConfig{});
+  std::mt19937 rng(3);
+  const PostureCommand start = testing::RandomPosture(robot, 0.3, rng);
+  const OptimalPosture oracle = SolveOptimalPosture(start.feet, ReferencePosture(robot));
+  SensorFrame frame = FrameFromAngles(robot, start.q);
+  for (int tick = 0; tick < 5000; ++tick) {
+    frame.q = controller.Step(frame, DriveCommand{}, 0.001).q;
+  }
+  for (int i = 0; i < robot.leg_count; ++i) {
+    EXPECT_LT((ForwardKinematics(robot.legs[i], frame.q[i]) - oracle.posture.p_BF[i]).norm(), 1e-4);
+  }
+  EXPECT_NEAR(controller.state().distance_to_reference, oracle.distance, 1e-8);
+  EXPECT_NEAR(controller.state().time, 5.0, 1e-9);
+}
+
+TEST(Controller, SeedsFromTheSensorsOnTheFirstTick) {
+  const RobotModel robot = ShippedRobot("genghis2");
+  ControllerConfig config;
+  config.levels.posture = false;  // nothing moves: the targets are the sensed angles
+  Controller controller(robot, config);
+  std::mt19937 rng(4);
+  const PostureCommand start = testing::RandomPosture(robot, 0.3, rng);
+  const JointTargets targets = controller.Step(FrameFromAngles(robot, start.q), {}, 0.001);
+  for (int i = 0; i < robot.leg_count; ++i) EXPECT_EQ(targets.q[i], start.q[i]);
+}
+
+TEST(Controller, NonFiniteSensorsAndClockNeverReachTheTargets) {
+  const RobotModel robot = ShippedRobot("genghis2");
+  Controller controller(robot, ControllerConfig{});
+  std::array<JointAngles, kMaxLegs> q{};
+  for (int i = 0; i < robot.leg_count; ++i) q[i] = robot.legs[i].q_reference;
+  q[2][1] = NAN;
+  SensorFrame frame = FrameFromAngles(robot, q);
+  for (double dt : std::array<double, 5>{0.001, NAN, -1.0, INFINITY, 0.001}) {
+    const JointTargets targets = controller.Step(frame, {}, dt);
+    for (int i = 0; i < robot.leg_count; ++i) {
+      for (int j = 0; j < robot.legs[i].joint_count; ++j) {
+        ASSERT_TRUE(std::isfinite(targets.q[i][j]));
+      }
+    }
+  }
+  EXPECT_NEAR(controller.state().time, 0.002, 1e-12);
+}
+
+TEST(Controller, LevelsNotBuiltYetAreRefused) {
+  ControllerConfig config;
+  config.levels.movement = true;
+  EXPECT_THROW(Controller(ShippedRobot("hexapod3"), config), std::invalid_argument);
+}
+
+TEST(Controller, ResetSeedsAgain) {
+  const RobotModel robot = ShippedRobot("hexapod3");
+  Controller controller(robot, ControllerConfig{});
+  std::array<JointAngles, kMaxLegs> q{};
+  for (int i = 0; i < robot.leg_count; ++i) q[i] = robot.legs[i].q_reference;
+  controller.Step(FrameFromAngles(robot, q), {}, 0.001);
+  controller.Reset();
+  EXPECT_FALSE(controller.state().initialized);
+  EXPECT_EQ(controller.state().time, 0.0);
+}
+
+}  // namespace
+}  // namespace terrapod

@@ -21,7 +21,8 @@ body:
 leg_types:
   genghis_leg:
     joints:
-      # Yaw about the vertical: the leg swings forward (+) and back (-) in the horizontal plane.
+      # Yaw about the vertical: a positive angle turns the leg counter-clockwise seen from above
+      # (backward on the left side, forward on the right).
       - {name: yaw, axis: [0, 0, 1], range_deg: [-40, 40], max_speed: 5.2, max_torque: 0.8}
       # Pitch about the horizontal axis across the leg; with axis [0, -1, 0] a positive angle
       # raises the leg, -90 deg points it straight down.

@@ -1,7 +1,6 @@
 // terrapod: walk a legged robot on difficult terrain (Celaya & Porta's control structure).
-#include <iostream>
-
 #include <CLI/CLI.hpp>
+#include <iostream>
 
 #include "subcommands.h"
 #include "terrapod/io/input_error.h"

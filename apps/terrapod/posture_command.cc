@@ -24,8 +24,7 @@ struct PostureOptions {
   double dt = 0.001;
 };
 
-void PrintPosture(const char* title, const RobotModel& robot, const Posture& p,
-                  const Posture& r) {
+void PrintPosture(const char* title, const RobotModel& robot, const Posture& p, const Posture& r) {
   std::printf("%s  (D = %.3e m^2)\n", title, Distance(p, r));
   for (int i = 0; i < robot.leg_count; ++i) {
     std::printf("  leg %d  [%8.4f %8.4f %8.4f]\n", i + 1, p.p_BF[i].x(), p.p_BF[i].y(),
@@ -64,8 +63,8 @@ void Run(const PostureOptions& o) {
   }
   const OptimalPosture optimum = SolveOptimalPosture(command.feet, reference);
 
-  std::printf("robot %s (%d legs), balances: %s, seed %u\n\n", robot.name.c_str(),
-              robot.leg_count, ToString(balances.method()), o.seed);
+  std::printf("robot %s (%d legs), balances: %s, seed %u\n\n", robot.name.c_str(), robot.leg_count,
+              ToString(balances.method()), o.seed);
   PrintPosture("reference posture", robot, reference, reference);
   PrintPosture("perturbed posture", robot, command.feet, reference);
   PrintPosture("closed-form optimal posture (exact rigid gesture)", robot, optimum.posture,
@@ -94,7 +93,7 @@ void Run(const PostureOptions& o) {
               robot.HasTwoJointLegs()
                   ? " (2-joint legs cannot make exact rigid gestures: they change the polygon,\n"
                     "   so they neither reach this optimum nor keep its D)"
-                                      : "");
+                  : "");
   if (blocked > 0) std::printf("  %d ticks blocked by a leg at its limits\n", blocked);
 }
 
@@ -102,7 +101,8 @@ void Run(const PostureOptions& o) {
 
 void AddPostureCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand(
-      "posture", "Perturb a robot's posture, then compare the closed-form optimum with the balances");
+      "posture",
+      "Perturb a robot's posture, then compare the closed-form optimum with the balances");
   auto o = std::make_shared<PostureOptions>();
   cmd->add_option("robot", o->robot, "A robot in robots/ (e.g. genghis2) or a path to a robot file")
       ->required();

@@ -9,9 +9,11 @@
 namespace terrapod::cli {
 
 void AddRobotCommand(CLI::App& app) {
-  auto* cmd = app.add_subcommand("robot", "Check a robot file and print its legs, ring and reference posture");
+  auto* cmd = app.add_subcommand(
+      "robot", "Check a robot file and print its legs, ring and reference posture");
   auto robot_name = std::make_shared<std::string>();
-  cmd->add_option("robot", *robot_name, "A robot in robots/ (e.g. genghis2) or a path to a robot file")
+  cmd->add_option("robot", *robot_name,
+                  "A robot in robots/ (e.g. genghis2) or a path to a robot file")
       ->required();
   cmd->callback([robot_name] {
     const RobotModel robot = LoadRobotFile(ResolveRobotPath(*robot_name));

@@ -65,8 +65,8 @@ struct ControllerState {
   PostureCommand command;    // the commanded posture: joint angles and feet, body frame
   // Per-DOF biases the upper levels ask of the balances (see Balances::Step).
   Vec6 posture_bias = Vec6::Zero();
-  LegMask supporting{};      // legs the balances move (all, until a level lifts one)
-  BalanceTick last_balance;  // what the balances did in the last tick
+  LegMask supporting{};                // legs the balances move (all, until a level lifts one)
+  BalanceTick last_balance;            // what the balances did in the last tick
   double distance_to_reference = 0.0;  // D (eq. 1) of the commanded posture, m^2
 };
 

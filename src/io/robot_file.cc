@@ -198,7 +198,7 @@ void ReadLeg(const YamlReader& entry, const std::map<std::string, LegModel>& typ
   YamlReader mount = entry["mount"];
   mount.ExpectKeys({"xyz", "yaw_deg"});
   leg.p_BM = mount.Vector3("xyz");
-  leg.mount_yaw = mount.Double("yaw_deg") * kRadPerDeg;
+  SetMountYaw(leg, mount.Double("yaw_deg") * kRadPerDeg);
   CheckSide(mount["xyz"], index, leg.p_BM.y());
   SolveReference(entry["reference_foot"], leg);
 }

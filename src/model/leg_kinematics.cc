@@ -1,9 +1,8 @@
 #include "terrapod/model/leg_kinematics.h"
 
+#include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
-
-#include <Eigen/LU>
 
 namespace terrapod {
 namespace {
@@ -36,40 +35,40 @@ PlanePoint PlanarFoot(const LegModel& leg, const JointAngles& q) {
 }
 
 Vec3 LegToBody(const LegModel& leg, const Vec3& p_L) {
-  const double c = std::cos(leg.mount_yaw), s = std::sin(leg.mount_yaw);
+  const double c = leg.cos_mount_yaw, s = leg.sin_mount_yaw;
   return leg.p_BM + Vec3(c * p_L.x() - s * p_L.y(), s * p_L.x() + c * p_L.y(), p_L.z());
 }
 
 Vec3 BodyToLeg(const LegModel& leg, const Vec3& p_B) {
   const Vec3 d = p_B - leg.p_BM;
-  const double c = std::cos(leg.mount_yaw), s = std::sin(leg.mount_yaw);
+  const double c = leg.cos_mount_yaw, s = leg.sin_mount_yaw;
   return Vec3(c * d.x() + s * d.y(), -s * d.x() + c * d.y(), d.z());
 }
 
-// pitch angles putting the planar foot at (r, h), nearest point if out of reach
-bool SolvePlanar(const LegModel& leg, double r, double h, JointAngles& q) {
+// into [-pi, pi] for angles at most one turn outside it
+double Wrap(double a) { return a > M_PI ? a - 2 * M_PI : (a < -M_PI ? a + 2 * M_PI : a); }
+
+// pitch angles putting the planar foot at (r, h), or the nearest point if out of reach;
+// returns how far the foot ends from (r, h) (zero when the solution is exact)
+double SolvePlanar(const LegModel& leg, double r, double h, JointAngles& q) {
   const double u = r - leg.links[0].length;  // from the first pitch axis
-  const double w = -h;                         // downward
+  const double w = -h;                       // downward
   const double d = std::hypot(u, w);
   if (leg.joint_count == 2) {
-    const double l = leg.links[1].length;
     q[1] = JointAngleFromTheta(leg, 1, std::atan2(w, u));
-    return std::abs(d - l) <= kIkTolerance;
+    return std::abs(d - leg.links[1].length);
   }
   const double l2 = leg.links[1].length, l3 = leg.links[2].length;
-  const double d_min = std::abs(l2 - l3), d_max = l2 + l3;
-  const double d_used = std::clamp(d, d_min, d_max);
-  const double cos_knee = std::clamp((d_used * d_used - l2 * l2 - l3 * l3) / (2 * l2 * l3), -1.0, 1.0);
+  const double d_used = std::clamp(d, std::abs(l2 - l3), l2 + l3);
+  const double cos_knee =
+      std::clamp((d_used * d_used - l2 * l2 - l3 * l3) / (2 * l2 * l3), -1.0, 1.0);
   const double knee = leg.knee_sign * std::acos(cos_knee);
-  const double femur =
-      std::remainder(std::atan2(w, u) - std::atan2(l3 * std::sin(knee), l2 + l3 * std::cos(knee)),
-                     2 * M_PI);
+  const double sin_knee = leg.knee_sign * std::sqrt(1.0 - cos_knee * cos_knee);
+  const double femur = Wrap(std::atan2(w, u) - std::atan2(l3 * sin_knee, l2 + l3 * cos_knee));
   q[1] = JointAngleFromTheta(leg, 1, femur);
   q[2] = JointAngleFromTheta(leg, 2, knee);
-  return d >= d_min - kIkTolerance && d <= d_max + kIkTolerance;
+  return std::abs(d - d_used);
 }
-
-double Wrap(double a) { return std::remainder(a, 2 * M_PI); }
 
 }  // namespace
 
@@ -94,7 +93,7 @@ Eigen::Matrix3d FootJacobian(const LegModel& leg, const JointAngles& q) {
     dh -= leg.links[j].length * std::cos(theta[j]);
     J_L.col(j) = Vec3(dr * c, dr * s, dh) * leg.joints[j].axis.y();
   }
-  const double cy = std::cos(leg.mount_yaw), sy = std::sin(leg.mount_yaw);
+  const double cy = leg.cos_mount_yaw, sy = leg.sin_mount_yaw;
   Eigen::Matrix3d R_BL;
   R_BL << cy, -sy, 0, sy, cy, 0, 0, 0, 1;
   return R_BL * J_L;
@@ -118,9 +117,14 @@ IkResult SolveAtYaw(const LegModel& leg, const Vec3& p_L, const Vec3& p_BF, doub
                     double radial) {
   IkResult result;
   result.q[0] = JointAngleFromPhi(leg, Wrap(phi));
-  const bool reachable = SolvePlanar(leg, radial, p_L.z(), result.q);
+  const double miss = SolvePlanar(leg, radial, p_L.z(), result.q);
   JointAngles clamped = result.q;
-  if (ClampToJointLimits(leg, clamped)) {
+  const bool limited = ClampToJointLimits(leg, clamped);
+  if (miss == 0.0 && !limited) {
+    result.p_BF = p_BF;  // the closed form is exact here: no forward kinematics needed
+    return result;
+  }
+  if (limited) {
     // yaw clamped: the best the leg can do is the target's projection on its reachable plane
     if (clamped[0] != result.q[0]) {
       const double phi_c = Phi(leg, clamped);
@@ -131,12 +135,11 @@ IkResult SolveAtYaw(const LegModel& leg, const Vec3& p_L, const Vec3& p_BF, doub
     result.q = clamped;
   }
   result.p_BF = ForwardKinematics(leg, result.q);
-  const bool on_target = (result.p_BF - p_BF).norm() <= kIkTolerance;
   // a clamp of rounding size at a limit changes nothing; otherwise say what stopped the leg
-  if (on_target) {
+  if ((result.p_BF - p_BF).norm() <= kIkTolerance) {
     result.status = IkStatus::kOk;
   } else {
-    result.status = reachable ? IkStatus::kJointLimit : IkStatus::kUnreachable;
+    result.status = miss <= kIkTolerance ? IkStatus::kJointLimit : IkStatus::kUnreachable;
   }
   return result;
 }

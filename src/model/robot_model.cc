@@ -1,8 +1,8 @@
 #include "terrapod/model/robot_model.h"
 
-#include <utility>
 #include <cmath>
 #include <numeric>
+#include <utility>
 
 namespace terrapod {
 
@@ -26,6 +26,12 @@ bool RobotModel::HasTwoJointLegs() const {
     if (legs[i].joint_count != 2) return false;
   }
   return leg_count > 0;
+}
+
+void SetMountYaw(LegModel& leg, double yaw) {
+  leg.mount_yaw = yaw;
+  leg.cos_mount_yaw = std::cos(yaw);
+  leg.sin_mount_yaw = std::sin(yaw);
 }
 
 std::array<int, kMaxLegs> RingFromGeometry(const RobotModel& robot) {

@@ -1,10 +1,9 @@
 #include "terrapod/posture/balances.h"
 
+#include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
-
-#include <Eigen/Cholesky>
 
 namespace terrapod {
 namespace {
@@ -40,6 +39,10 @@ Vec6 Balances::Gradient(const PostureCommand& command, const Vec6& bias) const n
   // The bias displaces the target (the paper: "a displacement of the target position"): the
   // reference posture is moved by the inverse of the body displacement asked for, so the
   // balances settle exactly that far from the optimal posture.
+  if (bias.isZero()) {
+    if (method_ == BalanceMethod::kFull) return DistanceGradient(command.feet, reference_);
+    if (method_ == BalanceMethod::kCartesianXZ) return DistanceGradientXZ(command.feet, reference_);
+  }
   Posture target = reference_;
   if (method_ == BalanceMethod::kFull) {
     const Mat3 R = RotationOf(bias);
@@ -69,29 +72,57 @@ Vec6 Balances::Gradient(const PostureCommand& command, const Vec6& bias) const n
 Mat6 Balances::Hessian(const PostureCommand& command, const LegMask& moves) const noexcept {
   // Gauss-Newton: 2 sum_i D_i^T D_i, D_i the 3x6 map from a gesture to foot i's displacement
   Mat6 h = Mat6::Zero();
+  if (method_ == BalanceMethod::kFull) {
+    // D_i = [I | G(p_i)] with G's columns the rotation directions of eq. 5, so H needs only
+    // the count, sum and second moments of the moving feet
+    double n = 0.0;
+    Vec3 sum = Vec3::Zero();
+    Mat3 second = Mat3::Zero();
+    for (int i = 0; i < robot_.leg_count; ++i) {
+      if (!moves[i]) continue;
+      const Vec3& p = command.feet.p_BF[i];
+      n += 1.0;
+      sum += p;
+      second.noalias() += p * p.transpose();
+    }
+    const double x = sum.x(), y = sum.y(), z = sum.z();
+    const Mat3& S = second;
+    h.topLeftCorner<3, 3>() = n * Mat3::Identity();
+    h.topRightCorner<3, 3>() << -y, z, 0, x, 0, -z, 0, -x, y;
+    h.bottomLeftCorner<3, 3>() = h.topRightCorner<3, 3>().transpose();
+    h.bottomRightCorner<3, 3>() << S(0, 0) + S(1, 1), -S(1, 2), -S(0, 2),  //
+        -S(1, 2), S(0, 0) + S(2, 2), -S(0, 1),                             //
+        -S(0, 2), -S(0, 1), S(1, 1) + S(2, 2);
+    return 2.0 * h;
+  }
+  // 2-joint variants: D_i has only an x row and a z row (eqs. 7 and 13)
+  const bool eq13 = method_ == BalanceMethod::kJointAngles;
   for (int i = 0; i < robot_.leg_count; ++i) {
     if (!moves[i]) continue;
-    Eigen::Matrix<double, 3, 6> D;
-    for (int k = 0; k < kDofCount; ++k) D.col(k) = FootDisplacement(Vec6::Unit(k), i, command);
-    h += 2.0 * D.transpose() * D;
+    const Vec3& p = command.feet.p_BF[i];
+    const Vec3& r = reference_.p_BF[i];
+    Vec6 x_row, z_row;
+    x_row << 1, 0, 0, -r.y(), eq13 ? r.z() : p.z(), 0;
+    z_row << 0, 0, 1, 0, -(eq13 ? r.x() : p.x()), r.y();
+    h.noalias() += x_row * x_row.transpose() + z_row * z_row.transpose();
   }
-  return h;
+  return 2.0 * h;
 }
 
-Vec3 Balances::FootDisplacement(const Vec6& step, int leg, const PostureCommand& command) const
-    noexcept {
+Vec3 Balances::FootDisplacement(const Vec6& step, int leg,
+                                const PostureCommand& command) const noexcept {
   const Vec3& p = command.feet.p_BF[leg];
-  if (method_ == BalanceMethod::kFull) {
-    Vec3 d = Vec3::Zero();
-    for (int k = 0; k < kDofCount; ++k) d += step[k] * GestureDirection(k, p);
-    return d;
+  if (method_ == BalanceMethod::kFull) {  // eq. 5, summed over the six directions
+    const double phi = step[kPhi], theta = step[kTheta], psi = step[kPsi];
+    return step.head<3>() + Vec3(p.z() * theta - p.y() * phi, p.x() * phi - p.z() * psi,
+                                 p.y() * psi - p.x() * theta);
   }
   return RestrictedDisplacement(step, p, reference_.p_BF[leg],
                                 method_ == BalanceMethod::kJointAngles);
 }
 
-bool Balances::Apply(const PostureCommand& from, const Vec6& step, const LegMask& moves,
-                     double dt, PostureCommand& to) const noexcept {
+bool Balances::Apply(const PostureCommand& from, const Vec6& step, const LegMask& moves, double dt,
+                     PostureCommand& to) const noexcept {
   to = from;
   const Mat3 R = RotationOf(step);
   for (int i = 0; i < robot_.leg_count; ++i) {
@@ -99,11 +130,13 @@ bool Balances::Apply(const PostureCommand& from, const Vec6& step, const LegMask
     const LegModel& leg = robot_.legs[i];
     const Vec3& p = from.feet.p_BF[i];
     JointAngles q = from.q[i];
+    Vec3 foot;
     switch (method_) {
       case BalanceMethod::kFull: {
         const IkResult ik = InverseKinematics(leg, R * p + step.head<3>());
         if (ik.status != IkStatus::kOk) return false;
         q = ik.q;
+        foot = ik.p_BF;
         break;
       }
       case BalanceMethod::kCartesianXZ: {
@@ -111,6 +144,7 @@ bool Balances::Apply(const PostureCommand& from, const Vec6& step, const LegMask
         const IkResult ik = InverseKinematicsXZ(leg, target, q);
         if (ik.status != IkStatus::kOk) return false;
         q = ik.q;
+        foot = ik.p_BF;
         break;
       }
       default: {
@@ -120,6 +154,7 @@ bool Balances::Apply(const PostureCommand& from, const Vec6& step, const LegMask
         q[1] += levers_[i].sign_beta * d.z() / levers_[i].l_beta;
         JointAngles limited = q;
         if (ClampToJointLimits(leg, limited)) return false;
+        foot = ForwardKinematics(leg, q);
         break;
       }
     }
@@ -127,7 +162,7 @@ bool Balances::Apply(const PostureCommand& from, const Vec6& step, const LegMask
       if (std::abs(q[j] - from.q[i][j]) > leg.joints[j].max_speed * dt) return false;
     }
     to.q[i] = q;
-    to.feet.p_BF[i] = ForwardKinematics(leg, q);
+    to.feet.p_BF[i] = foot;
   }
   return true;
 }

@@ -1,21 +1,22 @@
 #include "terrapod/posture/rigid_transform.h"
 
+#include <algorithm>
 #include <cmath>
-
-#include <Eigen/Geometry>
 
 namespace terrapod {
 
 Mat3 RotationOf(const Vec6& omega) {
-  return (Eigen::AngleAxisd(omega[kPhi], Vec3::UnitZ()) *
-          Eigen::AngleAxisd(omega[kTheta], Vec3::UnitY()) *
-          Eigen::AngleAxisd(omega[kPsi], Vec3::UnitX()))
-      .toRotationMatrix();
+  const double cz = std::cos(omega[kPhi]), sz = std::sin(omega[kPhi]);
+  const double cy = std::cos(omega[kTheta]), sy = std::sin(omega[kTheta]);
+  const double cx = std::cos(omega[kPsi]), sx = std::sin(omega[kPsi]);
+  Mat3 R;  // Rz(phi) Ry(theta) Rx(psi), multiplied out
+  R << cz * cy, cz * sy * sx - sz * cx, cz * sy * cx + sz * sx,  //
+      sz * cy, sz * sy * sx + cz * cx, sz * sy * cx - cz * sx,   //
+      -sy, cy * sx, cy * cx;
+  return R;
 }
 
-Vec3 Transform(const Vec6& omega, const Vec3& p) {
-  return RotationOf(omega) * p + omega.head<3>();
-}
+Vec3 Transform(const Vec6& omega, const Vec3& p) { return RotationOf(omega) * p + omega.head<3>(); }
 
 Vec6 OmegaOf(const Mat3& R, const Vec3& t) {
   Vec6 omega;

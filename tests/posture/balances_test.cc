@@ -19,13 +19,18 @@ using testing::ShippedRobot;
 constexpr double kDt = 0.001;  // s
 // Stated tolerances: every foot within 0.1 mm of the closed-form optimum after 5 s; the
 // configuration polygon kept to within 1 micrometre all along.
-constexpr double kOptimumTolerance = 1e-4;   // m
-constexpr double kPolygonTolerance = 1e-6;   // m
+constexpr double kOptimumTolerance = 1e-4;  // m
+constexpr double kPolygonTolerance = 1e-6;  // m
 
 class FullBalances : public ::testing::TestWithParam<std::string> {
  protected:
   RobotModel robot_ = ShippedRobot(GetParam());
   Balances balances_{robot_, BalanceConfig{}};
+  Balances coupled_{robot_, [] {
+                      BalanceConfig config;
+                      config.coupled = true;
+                      return config;
+                    }()};
 };
 
 TEST_P(FullBalances, SelectedForThreeJointLegs) {
@@ -33,30 +38,32 @@ TEST_P(FullBalances, SelectedForThreeJointLegs) {
 }
 
 TEST_P(FullBalances, ConvergeToTheClosedFormOptimumKeepingThePolygon) {
-  std::mt19937 rng(2024);
-  for (int sample = 0; sample < 25; ++sample) {
-    // every joint up to a fifth of its half range off the reference: feet several cm away
-    PostureCommand command = RandomPosture(robot_, 0.2, rng);
-    const Posture initial = command.feet;
-    const OptimalPosture oracle = SolveOptimalPosture(initial, balances_.reference());
-    double previous_distance = Distance(command.feet, balances_.reference());
-    double worst_deformation = 0.0;
-    bool blocked = false;
-    for (int tick = 0; tick < 5000; ++tick) {
-      const BalanceTick t = balances_.Step(command, Vec6::Zero(), AllLegs(robot_), kDt);
-      blocked |= t.status == BalanceStatus::kBlocked;
-      const double distance = Distance(command.feet, balances_.reference());
-      ASSERT_LE(distance, previous_distance + 1e-12) << "D went up at tick " << tick;
-      previous_distance = distance;
-      worst_deformation = std::max(worst_deformation, PolygonDeformation(initial, command.feet));
+  for (const Balances* balances : {&balances_, &coupled_}) {
+    std::mt19937 rng(2024);
+    for (int sample = 0; sample < 25; ++sample) {
+      // every joint up to a fifth of its half range off the reference: feet several cm away
+      PostureCommand command = RandomPosture(robot_, 0.2, rng);
+      const Posture initial = command.feet;
+      const OptimalPosture oracle = SolveOptimalPosture(initial, balances_.reference());
+      double previous_distance = Distance(command.feet, balances_.reference());
+      double worst_deformation = 0.0;
+      bool blocked = false;
+      for (int tick = 0; tick < 5000; ++tick) {
+        const BalanceTick t = balances->Step(command, Vec6::Zero(), AllLegs(robot_), kDt);
+        blocked |= t.status == BalanceStatus::kBlocked;
+        const double distance = Distance(command.feet, balances_.reference());
+        ASSERT_LE(distance, previous_distance + 1e-12) << "D went up at tick " << tick;
+        previous_distance = distance;
+        worst_deformation = std::max(worst_deformation, PolygonDeformation(initial, command.feet));
+      }
+      EXPECT_LT(worst_deformation, kPolygonTolerance) << "sample " << sample;
+      EXPECT_FALSE(blocked) << "sample " << sample;
+      for (int i = 0; i < robot_.leg_count; ++i) {
+        EXPECT_LT((command.feet.p_BF[i] - oracle.posture.p_BF[i]).norm(), kOptimumTolerance)
+            << "sample " << sample << " leg " << i + 1;
+      }
+      EXPECT_NEAR(Distance(command.feet, balances_.reference()), oracle.distance, 1e-8);
     }
-    EXPECT_LT(worst_deformation, kPolygonTolerance) << "sample " << sample;
-    EXPECT_FALSE(blocked) << "sample " << sample;
-    for (int i = 0; i < robot_.leg_count; ++i) {
-      EXPECT_LT((command.feet.p_BF[i] - oracle.posture.p_BF[i]).norm(), kOptimumTolerance)
-          << "sample " << sample << " leg " << i + 1;
-    }
-    EXPECT_NEAR(Distance(command.feet, balances_.reference()), oracle.distance, 1e-8);
   }
 }
 
@@ -114,7 +121,8 @@ TEST_P(FullBalances, StepsRespectServoSpeedAndJointLimits) {
     for (int i = 0; i < robot_.leg_count; ++i) {
       const LegModel& leg = robot_.legs[i];
       for (int j = 0; j < leg.joint_count; ++j) {
-        ASSERT_LE(std::abs(command.q[i][j] - before.q[i][j]), leg.joints[j].max_speed * kDt + 1e-12);
+        ASSERT_LE(std::abs(command.q[i][j] - before.q[i][j]),
+                  leg.joints[j].max_speed * kDt + 1e-12);
         ASSERT_GE(command.q[i][j], leg.joints[j].min_angle);
         ASSERT_LE(command.q[i][j], leg.joints[j].max_angle);
       }
@@ -122,7 +130,8 @@ TEST_P(FullBalances, StepsRespectServoSpeedAndJointLimits) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(ThreeJointRobots, FullBalances, ::testing::Values("hexapod3", "quadruped3"));
+INSTANTIATE_TEST_SUITE_P(ThreeJointRobots, FullBalances,
+                         ::testing::Values("hexapod3", "quadruped3"));
 
 TEST(Balances, FullVariantRefusesTwoJointLegs) {
   BalanceConfig config;

@@ -21,8 +21,8 @@ TEST(RigidTransform, OmegaRoundTrips) {
 
 TEST(RigidTransform, RotationOrderIsZThenYThenX) {
   Vec6 omega = Vec6::Zero();
-  omega[kPhi] = M_PI / 2;    // about z
-  omega[kPsi] = M_PI / 2;    // about x, applied first
+  omega[kPhi] = M_PI / 2;  // about z
+  omega[kPsi] = M_PI / 2;  // about x, applied first
   // Rz(90) Rx(90) y = Rz(90) z = z
   EXPECT_LT((Transform(omega, Vec3::UnitY()) - Vec3::UnitZ()).norm(), 1e-12);
 }

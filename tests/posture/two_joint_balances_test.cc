@@ -121,22 +121,23 @@ TEST_P(TwoJointBalances, DeformThePolygonByAStatedBound) {
   std::mt19937 rng(78);
   double worst = 0.0;
   for (int sample = 0; sample < 20; ++sample) {
-    worst = std::max(worst,
-                     RunBalances(balances, RandomPosture(robot_, 0.25, rng), 4000).deformation);
+    worst =
+        std::max(worst, RunBalances(balances, RandomPosture(robot_, 0.25, rng), 4000).deformation);
   }
   RecordProperty("worst_deformation_mm", std::to_string(worst * 1000));
   EXPECT_LT(worst, config_.method == BalanceMethod::kJointAngles ? 0.04 : 0.06);
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Variants, TwoJointBalances,
-    ::testing::Combine(::testing::Values(BalanceMethod::kJointAngles, BalanceMethod::kCartesianXZ),
-                       ::testing::Bool()),
-    [](const ::testing::TestParamInfo<Variant>& info) {
-      return std::string(std::get<0>(info.param) == BalanceMethod::kJointAngles ? "JointAngles"
-                                                                                : "CartesianXZ") +
-             (std::get<1>(info.param) ? "Coupled" : "Independent");
-    });
+INSTANTIATE_TEST_SUITE_P(Variants, TwoJointBalances,
+                         ::testing::Combine(::testing::Values(BalanceMethod::kJointAngles,
+                                                              BalanceMethod::kCartesianXZ),
+                                            ::testing::Bool()),
+                         [](const ::testing::TestParamInfo<Variant>& info) {
+                           return std::string(std::get<0>(info.param) == BalanceMethod::kJointAngles
+                                                  ? "JointAngles"
+                                                  : "CartesianXZ") +
+                                  (std::get<1>(info.param) ? "Coupled" : "Independent");
+                         });
 
 }  // namespace
 }  // namespace terrapod

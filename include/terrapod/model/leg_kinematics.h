@@ -6,9 +6,8 @@
 // target gives the nearest reachable foot and says why in the status.
 #pragma once
 
-#include <array>
-
 #include <Eigen/Core>
+#include <array>
 
 #include "terrapod/model/robot_model.h"
 
@@ -17,9 +16,9 @@ namespace terrapod {
 using JointAngles = std::array<double, kMaxJointsPerLeg>;
 
 enum class IkStatus {
-  kOk,            // the foot reaches the target within kIkTolerance
-  kUnreachable,   // the target is outside the leg's workspace; nearest solution returned
-  kJointLimit,    // reachable only beyond a joint limit; angles clamped to the limits
+  kOk,           // the foot reaches the target within kIkTolerance
+  kUnreachable,  // the target is outside the leg's workspace; nearest solution returned
+  kJointLimit,   // reachable only beyond a joint limit; angles clamped to the limits
 };
 
 inline constexpr double kIkTolerance = 1e-6;  // m
@@ -27,7 +26,7 @@ inline constexpr double kIkTolerance = 1e-6;  // m
 struct IkResult {
   JointAngles q{};
   IkStatus status = IkStatus::kOk;
-  Vec3 p_BF = Vec3::Zero();  // the foot position the returned angles give (forward kinematics)
+  Vec3 p_BF = Vec3::Zero();  // the foot position the returned angles give
 };
 
 // Foot position in the body frame for joint angles q.

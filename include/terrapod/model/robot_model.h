@@ -7,11 +7,10 @@
 // all joint angles are zero. SI units throughout: metres, radians, kilograms, seconds.
 #pragma once
 
+#include <Eigen/Core>
 #include <array>
 #include <cstddef>
 #include <string>
-
-#include <Eigen/Core>
 
 namespace terrapod {
 
@@ -26,7 +25,7 @@ using Mat3 = Eigen::Matrix3d;
 
 // Mass properties of one rigid part, about its own centre of mass, in its own frame.
 struct Inertial {
-  double mass = 0.0;           // kg
+  double mass = 0.0;                 // kg
   Vec3 inertia_diag = Vec3::Zero();  // kg m^2, principal moments (xx, yy, zz)
 };
 
@@ -52,8 +51,12 @@ struct LinkModel {
 struct LegModel {
   std::string name;
   Vec3 p_BM = Vec3::Zero();  // mount (first joint) position in the body frame
-  double mount_yaw = 0.0;    // rad, leg frame L is the body frame turned by this about z
-  int joint_count = 0;       // 2 or 3
+  // rad, leg frame L is the body frame turned by this about z; set with SetMountYaw, which
+  // also caches its cosine and sine for the kinematics on the real-time path
+  double mount_yaw = 0.0;
+  double cos_mount_yaw = 1.0;
+  double sin_mount_yaw = 0.0;
+  int joint_count = 0;  // 2 or 3
   std::array<JointModel, kMaxJointsPerLeg> joints{};
   std::array<LinkModel, kMaxJointsPerLeg> links{};
   Vec3 p_BF_reference = Vec3::Zero();  // reference foot position, body frame
@@ -86,6 +89,9 @@ struct RobotModel {
   // True when every leg has 2 joints (the Genghis II case of the paper).
   bool HasTwoJointLegs() const;
 };
+
+// Sets a leg's mount yaw (rad) and the values derived from it.
+void SetMountYaw(LegModel& leg, double yaw);
 
 // The neighbour ring from the geometry: legs sorted by the bearing of their mount from the body
 // centre, which is a closed circuit around the body.

@@ -15,6 +15,8 @@ find_package(yaml-cpp REQUIRED)
 find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(mujoco REQUIRED)
+find_package(nlohmann_json REQUIRED)
 
 # One library per folder; the links below are the architecture's dependency graph.
 add_library(terrapod_model
@@ -33,9 +35,25 @@ target_link_libraries(terrapod_posture PUBLIC terrapod_model)
 add_library(terrapod_controller src/controller.cc)
 target_link_libraries(terrapod_controller PUBLIC terrapod_posture terrapod_model)
 
-add_library(terrapod_io src/io/input_error.cc src/io/yaml_reader.cc src/io/robot_file.cc)
+add_library(terrapod_io src/io/input_error.cc src/io/yaml_reader.cc src/io/robot_file.cc
+  src/io/scenario.cc src/io/scenario_file.cc)
 target_link_libraries(terrapod_io PUBLIC terrapod_model PRIVATE yaml-cpp)
 target_compile_definitions(terrapod_io PUBLIC TERRAPOD_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+# The simulator: the only code that includes MuJoCo.
+add_library(terrapod_sim
+  sim/terrain_map.cc
+  sim/mjcf_builder.cc
+  sim/world.cc
+  sim/servo_model.cc
+  sim/sensor_model.cc
+  sim/run_metrics.cc
+  sim/scenario_runner.cc
+  sim/result_json.cc
+  sim/tick_log.cc)
+target_include_directories(terrapod_sim PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(terrapod_sim PUBLIC terrapod_controller terrapod_io mujoco::mujoco
+  nlohmann_json::nlohmann_json)
 
 add_subdirectory(apps/terrapod)
 

@@ -31,7 +31,9 @@ bench: deps $(RELEASE)/build.ninja
 	done
 
 demo: build
-	$(BUILD)/apps/terrapod/terrapod posture robots/genghis2.yaml --seed 1
+	@mkdir -p out/demo
+	$(BUILD)/apps/terrapod/terrapod run --json out/demo/result.json --log out/demo/log.csv
+	@echo "result: out/demo/result.json, log: out/demo/log.csv"
 
 format:
 	clang-format -i $$(git ls-files '*.h' '*.cc')

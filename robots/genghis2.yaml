@@ -18,6 +18,19 @@ body:
   # 1.2 (0.15^2 + 0.04^2) / 12, 1.2 (0.40^2 + 0.04^2) / 12, 1.2 (0.40^2 + 0.15^2) / 12
   inertia: [0.00241, 0.01616, 0.01825]
 
+# What Genghis II senses (the paper's "Implementation on a real robot"): joint loads from motor
+# current, valid only while a joint is still; contact sensors along the lower body; two front
+# whiskers; a pitch inclinometer; four infrared range sensors. No foot switches.
+sensors:
+  load_valid_only_when_still: true
+  foot_contacts: false
+  inclinometer: pitch
+  body_contacts: true
+  whiskers: true
+  whisker_length: 0.10
+  range_sensors: 4
+  range_max: 0.8
+
 leg_types:
   genghis_leg:
     joints:

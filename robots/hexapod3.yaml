@@ -19,6 +19,18 @@ body:
   # 0.8 (0.12^2 + 0.05^2) / 12, 0.8 (0.24^2 + 0.05^2) / 12, 0.8 (0.24^2 + 0.12^2) / 12
   inertia: [0.00112667, 0.00400667, 0.0048]
 
+# Sensors: PhantomX-class hexapod: smart servos report their load continuously, an IMU gives pitch and
+# roll. No foot switches.
+sensors:
+  load_valid_only_when_still: false
+  foot_contacts: false
+  inclinometer: pitch_roll
+  body_contacts: true
+  whiskers: true
+  whisker_length: 0.08
+  range_sensors: 4
+  range_max: 0.8
+
 leg_types:
   phantom_leg:
     # Angle 0 continues the previous segment straight; with axis [0, -1, 0] a positive angle

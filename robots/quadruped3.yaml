@@ -17,6 +17,17 @@ body:
   # 0.7 (0.12^2 + 0.05^2) / 12, 0.7 (0.24^2 + 0.05^2) / 12, 0.7 (0.24^2 + 0.12^2) / 12
   inertia: [0.000985833, 0.00350583, 0.0042]
 
+# Sensors: a 3-joint crawler: servo loads read continuously, an IMU gives pitch and roll.
+sensors:
+  load_valid_only_when_still: false
+  foot_contacts: false
+  inclinometer: pitch_roll
+  body_contacts: true
+  whiskers: true
+  whisker_length: 0.08
+  range_sensors: 4
+  range_max: 0.8
+
 leg_types:
   crawler_leg:
     # Angle 0 continues the previous segment straight; with axis [0, -1, 0] a positive angle

@@ -54,4 +54,22 @@ JointTargets Controller::Step(const SensorFrame& frame, const DriveCommand& /*co
   return targets;
 }
 
+const char* ToString(LegPhase phase) {
+  switch (phase) {
+    case LegPhase::kSupport:
+      return "support";
+    case LegPhase::kLift:
+      return "lift";
+    case LegPhase::kTransfer:
+      return "transfer";
+    case LegPhase::kDescend:
+      return "descend";
+    case LegPhase::kSearch:
+      return "search";
+    case LegPhase::kSkip:
+      return "skip";
+  }
+  return "?";
+}
+
 }  // namespace terrapod

@@ -1,15 +1,38 @@
 include(GoogleTest)
 
-# One test binary per library folder, mirroring the source tree.
-function(terrapod_test name)
+# One test binary per library folder, mirroring the source tree. Label "unit" for the fast
+# tests, "scenario" for the real MuJoCo runs.
+function(terrapod_test name label)
   add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE terrapod_io terrapod_controller GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE terrapod_sim terrapod_io terrapod_controller
+    GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${label})
 endfunction()
 
-terrapod_test(model_tests model/leg_kinematics_test.cc model/robot_model_test.cc)
-terrapod_test(posture_tests posture/rigid_transform_test.cc posture/posture_distance_test.cc
+terrapod_test(model_tests unit model/leg_kinematics_test.cc model/robot_model_test.cc)
+terrapod_test(posture_tests unit posture/rigid_transform_test.cc posture/posture_distance_test.cc
   posture/optimal_posture_test.cc posture/balances_test.cc posture/two_joint_balances_test.cc)
-terrapod_test(io_tests io/robot_file_test.cc)
-terrapod_test(controller_tests controller/controller_test.cc controller/allocation_test.cc)
+terrapod_test(io_tests unit io/robot_file_test.cc io/scenario_file_test.cc)
+terrapod_test(controller_tests unit controller/controller_test.cc controller/allocation_test.cc)
+terrapod_test(sim_tests unit sim/terrain_map_test.cc sim/sim_unit_test.cc)
+terrapod_test(scenario_tests scenario sim/scenario_run_test.cc)
+
+# The command line: bad input is one line on stderr and exit status 2.
+set(bad ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad)
+set(expect ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_bad_input.sh)
+foreach(case unknown-key wrong-type unknown-terrain out-of-range missing-robot syntax
+    level-not-built nan)
+  add_test(NAME cli.run_rejects.${case}
+    COMMAND ${expect} "${case}.yaml" $<TARGET_FILE:terrapod> run ${bad}/${case}.yaml)
+  set_tests_properties(cli.run_rejects.${case} PROPERTIES LABELS scenario)
+endforeach()
+add_test(NAME cli.run_rejects.missing-file
+  COMMAND ${expect} "no-such-file.yaml" $<TARGET_FILE:terrapod> run no-such-file.yaml)
+add_test(NAME cli.run_rejects.unwritable-json
+  COMMAND ${expect} "/no/such/dir/r.json" $<TARGET_FILE:terrapod> run stand-flat --json
+  /no/such/dir/r.json --quiet)
+add_test(NAME cli.posture_rejects.bad-robot
+  COMMAND ${expect} "nosuch" $<TARGET_FILE:terrapod> posture nosuch)
+set_tests_properties(cli.run_rejects.missing-file cli.run_rejects.unwritable-json
+  cli.posture_rejects.bad-robot PROPERTIES LABELS scenario)

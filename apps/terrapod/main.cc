@@ -10,6 +10,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   terrapod::cli::AddRobotCommand(app);
   terrapod::cli::AddPostureCommand(app);
+  terrapod::cli::AddRunCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -25,6 +26,9 @@ int main(int argc, char** argv) {
   } catch (const std::invalid_argument& e) {
     std::cerr << "terrapod: " << e.what() << "\n";
     return 2;
+  } catch (const std::exception& e) {  // the simulation failed: not the input's fault
+    std::cerr << "terrapod: internal failure: " << e.what() << "\n";
+    return 1;
   }
   return 0;
 }

@@ -8,5 +8,6 @@ namespace terrapod::cli {
 
 void AddRobotCommand(CLI::App& app);
 void AddPostureCommand(CLI::App& app);
+void AddRunCommand(CLI::App& app);
 
 }  // namespace terrapod::cli

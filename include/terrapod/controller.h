@@ -31,6 +31,22 @@ struct SensorFrame {
   std::array<std::array<bool, kMaxJointsPerLeg>, kMaxLegs> load_valid{};
   bool has_foot_contacts = false;
   std::array<bool, kMaxLegs> foot_contact{};  // foot switches, where the robot has them
+  // Inclinometer, rad: body attitude as yaw-pitch-roll (Rz Ry Rx), so pitch is the turn about
+  // the body's y axis (positive: nose down) and roll about x (positive: left side up).
+  bool has_pitch = false;
+  bool has_roll = false;
+  double pitch = 0.0;
+  double roll = 0.0;
+  // Contact sensors along the lower body (front, middle and rear thirds) and on its front face.
+  bool has_body_contacts = false;
+  std::array<bool, 3> belly_contact{};
+  bool bumper_contact = false;
+  // Whiskers at the front corners: left, right.
+  bool has_whiskers = false;
+  std::array<bool, 2> whisker{};
+  // Infrared range sensors, m; +infinity when nothing is in reach.
+  int range_count = 0;
+  std::array<double, 4> range{};
 };
 
 // The driving command: speed and turn in [-1, 1]; turn > 0 turns left.
@@ -58,6 +74,10 @@ struct ControllerConfig {
   BalanceConfig posture;
 };
 
+// What a leg is doing, as the paper's gait diagrams show it.
+enum class LegPhase { kSupport, kLift, kTransfer, kDescend, kSearch, kSkip };
+const char* ToString(LegPhase phase);
+
 // Everything one tick changes.
 struct ControllerState {
   bool initialized = false;  // false until the first tick seeds the command from the sensors
@@ -65,7 +85,10 @@ struct ControllerState {
   PostureCommand command;    // the commanded posture: joint angles and feet, body frame
   // Per-DOF biases the upper levels ask of the balances (see Balances::Step).
   Vec6 posture_bias = Vec6::Zero();
-  LegMask supporting{};                // legs the balances move (all, until a level lifts one)
+  LegMask supporting{};                    // legs the balances move (all, until a level lifts one)
+  std::array<LegPhase, kMaxLegs> phase{};  // all kSupport until the movement level steps
+  std::array<int, kMaxLegs> steps{};       // steps taken per leg
+  int direction_inversions = 0;
   BalanceTick last_balance;            // what the balances did in the last tick
   double distance_to_reference = 0.0;  // D (eq. 1) of the commanded posture, m^2
 };

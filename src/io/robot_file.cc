@@ -76,6 +76,35 @@ Inertial ReadInertial(const YamlReader& part) {
   return inertial;
 }
 
+SensorSuite ReadSensors(const YamlReader& sensors) {
+  sensors.ExpectKeys({"load_valid_only_when_still", "foot_contacts", "inclinometer",
+                      "body_contacts", "whiskers", "whisker_length", "range_sensors", "range_max"});
+  SensorSuite suite;
+  auto flag = [&](std::string_view key, bool& value) {
+    if (auto v = sensors.OptionalBool(key)) value = *v;
+  };
+  flag("load_valid_only_when_still", suite.load_valid_only_when_still);
+  flag("foot_contacts", suite.foot_contacts);
+  flag("body_contacts", suite.body_contacts);
+  flag("whiskers", suite.whiskers);
+  if (auto inclinometer = sensors.OptionalString("inclinometer")) {
+    if (*inclinometer != "none" && *inclinometer != "pitch" && *inclinometer != "pitch_roll") {
+      sensors["inclinometer"].Fail("one of none, pitch, pitch_roll");
+    }
+    suite.pitch_inclinometer = *inclinometer != "none";
+    suite.roll_inclinometer = *inclinometer == "pitch_roll";
+  }
+  if (sensors["whisker_length"].present()) {
+    suite.whisker_length = Positive(sensors["whisker_length"], "m");
+  }
+  if (auto count = sensors.OptionalInt("range_sensors")) {
+    if (*count < 0 || *count > 4) sensors["range_sensors"].Fail("a whole number from 0 to 4");
+    suite.range_sensors = *count;
+  }
+  if (sensors["range_max"].present()) suite.range_max = Positive(sensors["range_max"], "m");
+  return suite;
+}
+
 BodyModel ReadBody(const YamlReader& body) {
   body.ExpectKeys({"size", "mass", "inertia"});
   BodyModel model;
@@ -264,11 +293,13 @@ std::string ShippedRobots() {
 
 RobotModel ParseRobotYaml(const std::string& yaml_text, const std::string& file_name_for_messages) {
   const YamlReader root = YamlReader::Parse(yaml_text, file_name_for_messages);
-  root.ExpectKeys({"name", "description", "body", "leg_types", "legs", "neighbour_ring"});
+  root.ExpectKeys(
+      {"name", "description", "body", "sensors", "leg_types", "legs", "neighbour_ring"});
   RobotModel robot;
   robot.name = ReadName(root["name"]);
   root.OptionalString("description");
   robot.body = ReadBody(root["body"]);
+  if (root["sensors"].present()) robot.sensors = ReadSensors(root["sensors"]);
 
   std::map<std::string, LegModel> types;
   const YamlReader leg_types = root["leg_types"];

@@ -41,6 +41,13 @@ std::string Render(const YAML::Node& node) {
   }
 }
 
+// The 1-based line where `node` starts, or `fallback` when it has none (absent or built in code).
+int LineOf(const YAML::Node& node, int fallback) {
+  if (!node.IsDefined()) return fallback;
+  const YAML::Mark mark = node.Mark();
+  return mark.is_null() ? fallback : mark.line + 1;
+}
+
 std::string JoinKeys(std::initializer_list<std::string_view> keys) {
   std::string text;
   for (std::string_view key : keys) text += (text.empty() ? "" : ", ") + std::string(key);
@@ -60,26 +67,35 @@ YamlReader YamlReader::Parse(const std::string& text, const std::string& file) {
     throw InputError(file + ":" + std::to_string(e.mark.line + 1) + ":" +
                      std::to_string(e.mark.column + 1) + ": invalid YAML: " + e.msg);
   }
-  if (documents.empty()) throw InputError(file, "", "a YAML document", "an empty file");
+  if (documents.empty()) throw InputError(file + ":1", "", "a YAML document", "an empty file");
   if (documents.size() > 1) {
-    throw InputError(file, "", "one YAML document",
+    throw InputError(file + ":" + std::to_string(LineOf(documents[1], 1)), "", "one YAML document",
                      std::to_string(documents.size()) + " documents");
   }
-  return YamlReader(documents.front(), file, "");
+  return YamlReader(documents.front(), file, "", LineOf(documents.front(), 1));
 }
 
-YamlReader::YamlReader(YAML::Node node, std::string file, std::string path)
-    : node_(std::move(node)), file_(std::move(file)), path_(std::move(path)) {}
+YamlReader::YamlReader(YAML::Node node, std::string file, std::string path, int line)
+    : node_(std::move(node)), file_(std::move(file)), path_(std::move(path)), line_(line) {}
 
 bool YamlReader::present() const { return node_.IsDefined() && !node_.IsNull(); }
+
+bool YamlReader::IsMap() const { return node_.IsDefined() && node_.IsMap(); }
+
+bool YamlReader::IsScalar() const { return node_.IsDefined() && node_.IsScalar(); }
 
 // maps
 
 YamlReader YamlReader::operator[](std::string_view key) const {
   if (!node_.IsDefined() || !node_.IsMap()) Fail("a map");
   std::string child_path = path_.empty() ? std::string(key) : path_ + "." + std::string(key);
-  const YAML::Node& node = node_;
-  return YamlReader(node[std::string(key)], file_, std::move(child_path));
+  for (auto it = node_.begin(); it != node_.end(); ++it) {
+    if (it->first.IsScalar() && it->first.Scalar() == key) {
+      return YamlReader(it->second, file_, std::move(child_path), LineOf(it->first, line_));
+    }
+  }
+  const YAML::Node& node = node_;  // const: looking up does not add the key
+  return YamlReader(node[std::string(key)], file_, std::move(child_path), line_);
 }
 
 void YamlReader::ExpectKeys(std::initializer_list<std::string_view> allowed) const {
@@ -98,8 +114,8 @@ std::vector<std::pair<std::string, YamlReader>> YamlReader::AsEntries() const {
   for (auto it = node_.begin(); it != node_.end(); ++it) {
     if (!it->first.IsScalar()) Fail("a map with plain keys", "the key " + Render(it->first));
     const std::string& key = it->first.Scalar();
-    entries.emplace_back(key,
-                         YamlReader(it->second, file_, path_.empty() ? key : path_ + "." + key));
+    entries.emplace_back(key, YamlReader(it->second, file_, path_.empty() ? key : path_ + "." + key,
+                                         LineOf(it->first, line_)));
   }
   return entries;
 }
@@ -125,6 +141,15 @@ int YamlReader::AsInt() const {
   return value;
 }
 
+std::uint64_t YamlReader::AsUnsigned() const {
+  if (!node_.IsDefined() || !node_.IsScalar() || IsQuoted(node_)) Fail("a whole number >= 0");
+  const std::string& text = node_.Scalar();
+  std::uint64_t value = 0;
+  auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (error != std::errc() || end != text.data() + text.size()) Fail("a whole number >= 0");
+  return value;
+}
+
 std::string YamlReader::AsString() const {
   if (!node_.IsDefined() || !node_.IsScalar()) Fail("a string");
   return node_.Scalar();
@@ -145,7 +170,8 @@ std::vector<YamlReader> YamlReader::AsList() const {
   if (!node_.IsDefined() || !node_.IsSequence()) Fail("a list");
   std::vector<YamlReader> elements;
   for (std::size_t i = 0; i < node_.size(); ++i) {
-    elements.push_back(YamlReader(node_[i], file_, path_ + "[" + std::to_string(i) + "]"));
+    elements.push_back(YamlReader(node_[i], file_, path_ + "[" + std::to_string(i) + "]",
+                                  LineOf(node_[i], line_)));
   }
   return elements;
 }
@@ -156,6 +182,11 @@ std::vector<double> YamlReader::AsDoubles(std::size_t n) const {
   std::vector<double> values;
   for (const YamlReader& element : AsList()) values.push_back(element.AsDouble());
   return values;
+}
+
+Eigen::Vector2d YamlReader::AsVec2() const {
+  std::vector<double> v = AsDoubles(2);
+  return Eigen::Vector2d(v[0], v[1]);
 }
 
 Vec3 YamlReader::AsVec3() const {
@@ -211,7 +242,7 @@ std::string YamlReader::Written() const {
 void YamlReader::Fail(const std::string& expected) const { Fail(expected, Written()); }
 
 void YamlReader::Fail(const std::string& expected, const std::string& got) const {
-  throw InputError(file_, path_, expected, got);
+  throw InputError(file_ + ":" + std::to_string(line_), path_, expected, got);
 }
 
 }  // namespace terrapod

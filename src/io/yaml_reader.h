@@ -1,13 +1,16 @@
 // Checked reading of a YAML input file, for the io loaders only (it keeps yaml-cpp out of every
 // public header). A YamlReader is one node of the document together with the file name and the
 // field path that leads to it, such as legs[2].joints[1].range_deg, so that every complaint says
-// where it is. Anything missing, of the wrong kind, not finite or not asked for throws InputError
-// ("FILE: FIELD: expected X, got Y"); no yaml-cpp exception escapes.
+// where it is, together with its line. Anything missing, of the wrong kind, not finite or not asked
+// for throws InputError ("FILE:LINE: FIELD: expected X, got Y", LINE 1-based: the line of the key,
+// of the list element, or for a missing key the line of the enclosing map); no yaml-cpp exception
+// escapes.
 #pragma once
 
 #include <yaml-cpp/yaml.h>
 
 #include <array>
+#include <cstdint>
 #include <initializer_list>
 #include <optional>
 #include <string>
@@ -27,8 +30,12 @@ class YamlReader {
   const std::string& file() const { return file_; }
   // The field path of this node; empty for the whole document.
   const std::string& path() const { return path_; }
+  // The 1-based line of this node's key (or list element); of the enclosing map when absent.
+  int line() const { return line_; }
   // False when the key is absent or its value is empty (null): optional fields are then unset.
   bool present() const;
+  bool IsMap() const;     // a map (possibly empty)
+  bool IsScalar() const;  // a single value, such as a number or a word
 
   // The value of `key` in this map. It may be absent; reading it then says the key is missing.
   YamlReader operator[](std::string_view key) const;
@@ -39,8 +46,10 @@ class YamlReader {
   // This node read as one value.
   double AsDouble() const;                   // a finite number (not quoted)
   int AsInt() const;                         // a decimal whole number
+  std::uint64_t AsUnsigned() const;          // a decimal whole number >= 0
   std::string AsString() const;              // any scalar, as written
   bool AsBool() const;                       // true or false
+  Eigen::Vector2d AsVec2() const;            // a list of 2 finite numbers
   Vec3 AsVec3() const;                       // a list of 3 finite numbers
   std::array<double, 2> AsInterval() const;  // a list [min, max] of finite numbers, min < max
   std::vector<int> AsIntList() const;        // a list of whole numbers, any length
@@ -68,7 +77,7 @@ class YamlReader {
   [[noreturn]] void Fail(const std::string& expected, const std::string& got) const;
 
  private:
-  YamlReader(YAML::Node node, std::string file, std::string path);
+  YamlReader(YAML::Node node, std::string file, std::string path, int line);
 
   // The value as written, shortened to one line, for messages.
   std::string Written() const;
@@ -78,6 +87,7 @@ class YamlReader {
   YAML::Node node_;
   std::string file_;
   std::string path_;
+  int line_ = 1;
 };
 
 }  // namespace terrapod

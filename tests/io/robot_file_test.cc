@@ -86,14 +86,24 @@ std::string RejectionOf(const std::string& yaml) {
   return "";
 }
 
-// Success when parsing `yaml` throws InputError "test.yaml: FIELD: expected ..., got ...".
-::testing::AssertionResult RejectsField(const std::string& yaml, const std::string& field) {
+// Success when parsing `yaml` throws InputError "test.yaml:LINE: FIELD: expected ..., got ...",
+// LINE a line number (`line` itself when given).
+::testing::AssertionResult RejectsField(const std::string& yaml, const std::string& field,
+                                        int line = 0) {
   const std::string message = RejectionOf(yaml);
   if (message.empty()) return ::testing::AssertionFailure() << "the robot loaded";
-  const std::string prefix = "test.yaml: " + field + ": expected ";
-  if (message.rfind(prefix, 0) != 0 || message.find(", got ") == std::string::npos) {
+  const std::string file = "test.yaml:";
+  const std::size_t digits = message.find_first_not_of("0123456789", file.size());
+  const std::string rest = ": " + field + ": expected ";
+  const bool numbered = message.rfind(file, 0) == 0 && digits != std::string::npos &&
+                        digits > file.size() && message.compare(digits, rest.size(), rest) == 0;
+  if (!numbered || message.find(", got ") == std::string::npos) {
     return ::testing::AssertionFailure()
-           << "\"" << message << "\" is not \"" << prefix << "..., got ...\"";
+           << "\"" << message << "\" is not \"" << file << "LINE" << rest << "..., got ...\"";
+  }
+  const int found = std::stoi(message.substr(file.size(), digits - file.size()));
+  if (line > 0 && found != line) {
+    return ::testing::AssertionFailure() << "\"" << message << "\" is not on line " << line;
   }
   return ::testing::AssertionSuccess() << message;
 }
@@ -240,15 +250,16 @@ TEST(RobotFile, SnapsAReferenceFootLessThanAMillimetreOffTheWorkspace) {
 // rejections: each names the file and the field
 
 TEST(RobotFileRejects, MissingField) {
-  EXPECT_TRUE(RejectsField(Replaced(kCrawler, "  mass: 0.7\n", ""), "body.mass"));
+  // line 3 is `body:`, the map the key is missing from
+  EXPECT_TRUE(RejectsField(Replaced(kCrawler, "  mass: 0.7\n", ""), "body.mass", 3));
   EXPECT_TRUE(RejectsField(Replaced(kCrawler, ", reference_foot: [-0.23, 0.17, -0.1]", ""),
-                           "legs[2].reference_foot"));
+                           "legs[2].reference_foot", 20));
   EXPECT_NE(RejectionOf(Replaced(kCrawler, "  mass: 0.7\n", "")).find("missing"),
             std::string::npos);
 }
 
 TEST(RobotFileRejects, WrongType) {
-  EXPECT_TRUE(RejectsField(Replaced(kCrawler, "mass: 0.7", "mass: heavy"), "body.mass"));
+  EXPECT_TRUE(RejectsField(Replaced(kCrawler, "mass: 0.7", "mass: heavy"), "body.mass", 5));
   EXPECT_TRUE(RejectsField(Replaced(kCrawler, "mass: 0.7", "mass: \"0.7\""), "body.mass"));
   EXPECT_TRUE(RejectsField(Replaced(kCrawler, "mass: 0.7", "mass: [0.7]"), "body.mass"));
   EXPECT_TRUE(
@@ -355,7 +366,7 @@ TEST(RobotFileRejects, Infinity) {
 
 TEST(RobotFileRejects, UnknownKey) {
   const std::string yaml = Replaced(kCrawler, "  mass: 0.7\n", "  mass: 0.7\n  colour: red\n");
-  EXPECT_TRUE(RejectsField(yaml, "body.colour"));
+  EXPECT_TRUE(RejectsField(yaml, "body.colour", 6));
   EXPECT_NE(RejectionOf(yaml).find("size, mass, inertia"), std::string::npos) << RejectionOf(yaml);
   EXPECT_TRUE(RejectsField(kCrawler + "gait: tripod\n", "gait"));
   EXPECT_TRUE(RejectsField(Replaced(kCrawler, "{name: femur,", "{name: femur, gear: 2,"),
@@ -439,9 +450,9 @@ TEST(RobotFileRejects, WrongJointOrLinkCount) {
 }
 
 TEST(RobotFileRejects, ADocumentThatIsNotAMap) {
-  EXPECT_EQ(RejectionOf("- a\n- b\n").rfind("test.yaml: expected a map, got ", 0), 0u)
+  EXPECT_EQ(RejectionOf("- a\n- b\n").rfind("test.yaml:1: expected a map, got ", 0), 0u)
       << RejectionOf("- a\n- b\n");
-  EXPECT_EQ(RejectionOf("").rfind("test.yaml: expected ", 0), 0u) << RejectionOf("");
+  EXPECT_EQ(RejectionOf("").rfind("test.yaml:1: expected ", 0), 0u) << RejectionOf("");
 }
 
 TEST(RobotFileRejects, YamlSyntaxErrorWithItsLine) {

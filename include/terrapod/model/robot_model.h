@@ -72,9 +72,25 @@ struct BodyModel {
   Inertial inertial;
 };
 
+// What the robot can sense, as its file says. Joint angles and joint loads are always there.
+struct SensorSuite {
+  // Joint loads read from motor current, valid only while the joint is still (Genghis II):
+  // this is what forces the slow, stepwise leg descent the paper reports.
+  bool load_valid_only_when_still = true;
+  bool foot_contacts = false;  // a contact switch in each foot
+  bool pitch_inclinometer = true;
+  bool roll_inclinometer = false;
+  bool body_contacts = true;     // contact sensors along the lower body and its front
+  bool whiskers = true;          // two whiskers at the front corners
+  double whisker_length = 0.10;  // m, reach of a whisker ahead of the body
+  int range_sensors = 4;         // infrared range sensors (0 to 4), see docs/robot-format.md
+  double range_max = 0.8;        // m
+};
+
 struct RobotModel {
   std::string name;
   BodyModel body;
+  SensorSuite sensors;
   int leg_count = 0;
   // Legs numbered as in the paper, stored 0-based: index 0 is leg 1 (front left), 1 is leg 2
   // (front right), ..., odd paper numbers on the left, even on the right, front to rear.

@@ -1,0 +1,100 @@
+// `terrapod run [SCENARIO]`: run a scenario in the simulator and report what happened.
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "sim/result_json.h"
+#include "sim/scenario_runner.h"
+#include "sim/tick_log.h"
+#include "subcommands.h"
+#include "terrapod/io/input_error.h"
+#include "terrapod/io/robot_file.h"
+#include "terrapod/io/scenario_file.h"
+
+namespace terrapod::cli {
+namespace {
+
+constexpr const char* kDefaultScenario = "demo-course";
+
+struct RunOptions {
+  std::string scenario = kDefaultScenario;
+  std::string json;
+  std::string log;
+  bool quiet = false;
+};
+
+// a path as given, else a scenario of the source tree by name
+std::string ResolveScenarioPath(const std::string& name_or_path) {
+  if (std::filesystem::exists(name_or_path)) return name_or_path;
+  const std::string shipped =
+      std::string(TERRAPOD_SOURCE_DIR) + "/scenarios/" + name_or_path + ".yaml";
+  if (std::filesystem::exists(shipped)) return shipped;
+  throw InputError(name_or_path, "", "a scenario file or the name of one in scenarios/",
+                   "no such file");
+}
+
+void PrintSummary(const sim::RunResult& r) {
+  const sim::RunMetrics& m = r.metrics;
+  std::printf("%s (%s, seed %llu): %s after %.1f s simulated\n", r.scenario.c_str(),
+              r.robot.c_str(), static_cast<unsigned long long>(r.seed),
+              m.fell ? "FELL" : (m.stuck ? "STUCK" : (m.success ? "success" : "goal not reached")),
+              m.sim_time);
+  std::printf(
+      "  moved %.3f m (displacement %+.3f, %+.3f m), mean speed %.2f cm/s, turned %.1f deg\n",
+      m.distance, m.displacement.x(), m.displacement.y(), m.mean_speed * 100,
+      m.yaw_change * 180 / M_PI);
+  if (m.all_feet_contact_time) {
+    std::printf("  all feet on the ground at %.2f s; least stability margin %.1f mm\n",
+                *m.all_feet_contact_time,
+                m.min_stability_margin ? *m.min_stability_margin * 1000 : 0.0);
+  } else {
+    std::printf("  the feet never were all on the ground together\n");
+  }
+  std::printf("  Rule 1 violations %d ticks, joint-limit hits %d ticks\n", m.rule1_violations,
+              m.joint_limit_hits);
+  std::printf("  speed: %.0fx real time; controller %.2f us, physics step %.1f us (medians)\n",
+              r.perf.realtime_factor, r.perf.controller_step_us_median,
+              r.perf.physics_step_us_median);
+}
+
+void Run(const RunOptions& o) {
+  const Scenario scenario = LoadScenarioFile(ResolveScenarioPath(o.scenario));
+  const bool progress = !o.quiet && isatty(STDERR_FILENO);
+  std::unique_ptr<sim::TickLog> log;
+  if (!o.log.empty())
+    log = std::make_unique<sim::TickLog>(o.log, LoadRobotFile(scenario.robot_file));
+  double next_progress = 0.0;
+  const sim::RunResult result = sim::RunScenario(scenario, [&](const sim::TickView& tick) {
+    if (log) log->Write(tick);
+    if (progress && tick.t >= next_progress) {
+      const sim::RunMetrics& m = tick.metrics;
+      std::fprintf(stderr, "\r  t %6.1f / %.0f s   distance %6.3f m   speed %5.2f cm/s ", tick.t,
+                   scenario.duration, m.distance,
+                   tick.t > 0 ? m.displacement.norm() / tick.t * 100 : 0.0);
+      next_progress = tick.t + 0.5;
+    }
+  });
+  if (progress) std::fprintf(stderr, "\r%78s\r", "");
+  if (!o.json.empty()) sim::WriteJson(sim::ToJson(result), o.json);
+  if (!o.quiet) PrintSummary(result);
+}
+
+}  // namespace
+
+void AddRunCommand(CLI::App& app) {
+  auto* cmd = app.add_subcommand("run", "Run a scenario in the simulator and report the result");
+  auto o = std::make_shared<RunOptions>();
+  cmd->add_option("scenario", o->scenario,
+                  "A scenario file, or the name of one in scenarios/ (e.g. stand-flat)")
+      ->capture_default_str();
+  cmd->add_option("--json", o->json, "Write the result as JSON to this file");
+  cmd->add_option("--log", o->log, "Write a CSV row per control tick to this file");
+  cmd->add_flag("--quiet", o->quiet, "Print nothing but errors");
+  cmd->callback([o] { Run(*o); });
+}
+
+}  // namespace terrapod::cli

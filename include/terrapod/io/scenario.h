@@ -1,0 +1,100 @@
+// A scenario as plain data: the robot, the terrain, the commands, the faults and the goal of one
+// simulated experiment. Built from a YAML file by io/scenario_file.h (format in
+// docs/scenarios.md); run by the simulator (sim/). World frame W: x forward from the start, y left,
+// z up, metres; angles in radians here (degrees only in the file).
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "terrapod/controller.h"
+
+namespace terrapod {
+
+// One terrain feature. Features are composable: their heights add up where they overlap.
+struct TerrainFeature {
+  enum class Type {
+    kFlat,
+    kStep,
+    kBox,
+    kHole,
+    kDitch,
+    kWall,
+    kCliff,
+    kSlope,
+    kRough,
+    kStairs,
+    kSoft
+  };
+  Type type = Type::kFlat;
+  int line = 0;  // line of the feature in its file, for messages
+
+  double x = 0.0;                                    // step, ditch, wall, cliff, slope, stairs: m
+  Eigen::Vector2d center = Eigen::Vector2d::Zero();  // box, hole, soft: m
+  Eigen::Vector2d size = Eigen::Vector2d::Zero();    // box, hole, soft: extent in x and y, m
+  double height = 0.0;                               // step (negative steps down), box, wall: m
+  double depth = 0.0;                                // hole, ditch: m, > 0
+  double width = 0.0;                                // ditch: extent in x, m
+  double length = 0.0;                               // slope: horizontal length of the ramp, m
+  double angle = 0.0;                                // slope: rad, negative goes down
+  // rough: x range, optional y range (default: the whole width), amplitude (heights within
+  // +-amplitude) and cell (side of one square of constant height), m
+  Eigen::Vector2d x_range = Eigen::Vector2d::Zero();
+  std::optional<Eigen::Vector2d> y_range;
+  double amplitude = 0.0;
+  double cell = 0.0;
+  int count = 0;      // stairs: number of steps
+  double rise = 0.0;  // stairs: height of one step, m (negative goes down)
+  double run = 0.0;   // stairs: depth of one step, m
+  double sink = 0.0;  // soft: how far the ground gives way under load, m
+};
+
+struct ScenarioCommand {
+  double t = 0.0;      // s, from when this command holds
+  double speed = 0.0;  // [-1, 1]
+  double turn = 0.0;   // [-1, 1], > 0 turns left
+};
+
+struct Faults {
+  double missed_contact_rate = 0.0;  // probability per tick that a contact is not detected
+  double load_noise = 0.0;           // N m, standard deviation of the noise on joint loads
+  double angle_noise = 0.0;          // rad, standard deviation of the noise on joint angles
+};
+
+struct Goal {
+  enum class Kind { kNone, kX, kY, kYaw };
+  Kind kind = Kind::kNone;
+  double value = 0.0;  // m for x and y (world frame), rad for yaw (unwrapped change)
+};
+
+// Physics settings: defaults keep the robots stable; a scenario may override each.
+struct PhysicsSettings {
+  double timestep = 0.001;           // s, one MuJoCo step
+  double control_period = 0.01;      // s, one controller tick (a multiple of timestep)
+  double friction = 1.0;             // sliding friction coefficient of the feet on the ground
+  double contact_timeconst = 0.005;  // s, MuJoCo solref time constant (contact softness)
+  double contact_dampratio = 1.0;    // MuJoCo solref damping ratio
+  double terrain_resolution = 0.01;  // m, grid step of the terrain height field
+};
+
+struct Scenario {
+  std::string name;
+  std::string file;        // where it was read from ("" for scenarios built in code)
+  std::string robot_file;  // resolved path of the robot file
+  double duration = 10.0;  // s of simulated time at most
+  std::uint64_t seed = 1;
+  double start_x = 0.0, start_y = 0.0, start_yaw = 0.0;  // m, m, rad
+  Levels levels;
+  std::vector<TerrainFeature> terrain;
+  std::vector<ScenarioCommand> commands;  // sorted by t; the first at t = 0
+  Faults faults;
+  Goal goal;
+  PhysicsSettings physics;
+};
+
+const char* ToString(TerrainFeature::Type type);
+
+}  // namespace terrapod

@@ -1,0 +1,220 @@
+#include "sim/mjcf_builder.h"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "terrapod/model/leg_kinematics.h"
+
+namespace terrapod::sim {
+namespace {
+
+constexpr double kGravity = 9.81;
+constexpr double kAbyssFloor = -kCliffDepth - 0.5;  // catches whatever falls off the terrain
+
+std::string Num(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.17g", v);
+  return text;
+}
+std::string Vec(const Vec3& v) { return Num(v.x()) + " " + Num(v.y()) + " " + Num(v.z()); }
+std::string Vec(double a, double b, double c) { return Num(a) + " " + Num(b) + " " + Num(c); }
+// quaternion of a turn about z
+std::string YawQuat(double yaw) {
+  return Num(std::cos(yaw / 2)) + " 0 0 " + Num(std::sin(yaw / 2));
+}
+// quaternion turning the z axis onto `dir` (sites of rangefinders look along their z)
+std::string QuatZTo(Vec3 dir) {
+  dir.normalize();
+  const Vec3 axis = Vec3::UnitZ().cross(dir);
+  const double s = axis.norm(), c = dir.z();
+  if (s < 1e-12) return c > 0 ? "1 0 0 0" : "0 1 0 0";
+  const double angle = std::atan2(s, c);
+  const Vec3 a = axis / s * std::sin(angle / 2);
+  return Num(std::cos(angle / 2)) + " " + Vec(a);
+}
+
+double ServoStiffness(const JointModel& joint) { return joint.max_torque / kServoSaturationAngle; }
+
+void WriteLeg(std::ostringstream& x, const RobotModel& robot, int i) {
+  const LegModel& leg = robot.legs[i];
+  std::string indent = "      ";
+  x << indent << "<body name=\"leg" << i << "_link0\" pos=\"" << Vec(leg.p_BM) << "\" quat=\""
+    << YawQuat(leg.mount_yaw) << "\">\n";
+  for (int j = 0; j < leg.joint_count; ++j) {
+    const JointModel& joint = leg.joints[j];
+    const LinkModel& link = leg.links[j];
+    const std::string in = indent + std::string(2 * j + 2, ' ');
+    if (j > 0) {
+      x << in.substr(2) << "<body name=\"leg" << i << "_link" << j << "\" pos=\""
+        << Num(leg.links[j - 1].length) << " 0 0\">\n";
+    }
+    x << in << "<joint name=\"leg" << i << "_joint" << j << "\" type=\"hinge\" axis=\""
+      << Vec(joint.axis) << "\" range=\"" << Num(joint.min_angle) << " " << Num(joint.max_angle)
+      << "\" damping=\"" << Num(ServoStiffness(joint) * kServoDampingTime) << "\"/>\n";
+    x << in << "<inertial pos=\"" << Num(link.length / 2) << " 0 0\" mass=\""
+      << Num(link.inertial.mass) << "\" diaginertia=\"" << Vec(link.inertial.inertia_diag)
+      << "\"/>\n";
+    x << in << "<geom name=\"leg" << i << "_geom" << j << "\" type=\"capsule\" fromto=\"0 0 0 "
+      << Num(link.length) << " 0 0\" size=\"" << Num(link.radius)
+      << "\" contype=\"4\" conaffinity=\"5\" condim=\"3\"/>\n";
+    if (j == leg.joint_count - 1) {
+      x << in << "<site name=\"leg" << i << "_foot\" pos=\"" << Num(link.length)
+        << " 0 0\" type=\"sphere\" size=\"" << Num(1.8 * link.radius) << "\"/>\n";
+    }
+  }
+  for (int j = leg.joint_count - 1; j >= 0; --j) {
+    x << indent << std::string(2 * j, ' ') << "</body>\n";
+  }
+}
+
+void WriteBodySensorsSites(std::ostringstream& x, const RobotModel& robot) {
+  const Vec3 h = robot.body.size / 2;
+  const SensorSuite& s = robot.sensors;
+  if (s.body_contacts) {
+    // three segments of the underside, and the front face
+    for (int k = 0; k < 3; ++k) {
+      const double cx = -h.x() + (2 * k + 1) * h.x() / 3;
+      x << "      <site name=\"belly" << k << "\" type=\"box\" pos=\"" << Vec(cx, 0, -h.z())
+        << "\" size=\"" << Vec(h.x() / 3, h.y(), 0.006) << "\"/>\n";
+    }
+    x << "      <site name=\"bumper\" type=\"box\" pos=\"" << Vec(h.x(), 0, 0) << "\" size=\""
+      << Vec(0.006, h.y(), h.z()) << "\"/>\n";
+  }
+  if (s.whiskers) {
+    for (int side : {1, -1}) {
+      // from the front corners, ahead and a little outward and down
+      x << "      <site name=\"whisker_" << (side > 0 ? "left" : "right") << "\" pos=\""
+        << Vec(h.x() + 0.005, side * h.y() * 0.8, -h.z() / 2) << "\" quat=\""
+        << QuatZTo(Vec3(1.0, side * 0.35, -0.15)) << "\" size=\"0.003\"/>\n";
+    }
+  }
+  // infrared range sensors: two looking ahead, two looking down ahead (for drops)
+  const Vec3 dirs[4] = {Vec3(1, 0.15, 0), Vec3(1, -0.15, 0), Vec3(1, 0.2, -1), Vec3(1, -0.2, -1)};
+  for (int k = 0; k < s.range_sensors; ++k) {
+    x << "      <site name=\"ir" << k << "_site\" pos=\""
+      << Vec(h.x(), (k % 2 == 0 ? 1 : -1) * h.y() * 0.5, 0) << "\" quat=\"" << QuatZTo(dirs[k])
+      << "\" size=\"0.003\"/>\n";
+  }
+}
+
+void WriteTerrain(std::ostringstream& x, const TerrainMap& terrain, const HfieldLayout& hf,
+                  const Scenario& scenario, const RobotModel& robot) {
+  const auto& b = hf.bounds;
+  x << "    <geom name=\"terrain\" type=\"hfield\" hfield=\"terrain\" group=\"2\" pos=\""
+    << Vec((b.x_min + b.x_max) / 2, (b.y_min + b.y_max) / 2, hf.z_base)
+    << "\" contype=\"1\" conaffinity=\"0\" rgba=\"0.55 0.5 0.42 1\"/>\n";
+  x << "    <geom name=\"abyss\" type=\"plane\" size=\"50 50 1\" pos=\"0 0 " << Num(kAbyssFloor)
+    << "\" group=\"2\" contype=\"1\" conaffinity=\"0\" rgba=\"0.2 0.2 0.25 1\"/>\n";
+  // soft ground: a light platform on a spring; a foot carrying its share of the weight pushes
+  // it down to the full `sink`
+  const double foot_share = robot.TotalMass() * kGravity / robot.leg_count;
+  int k = 0;
+  for (const TerrainMap::SoftPatch& patch : terrain.soft_patches()) {
+    const double stiffness = foot_share / patch.sink;
+    const double mass = 0.05;
+    x << "    <body name=\"soft" << k << "\" pos=\""
+      << Vec(patch.center.x(), patch.center.y(), patch.surface_height - kSoftPlatformThickness / 2)
+      << "\">\n";
+    x << "      <joint name=\"soft" << k << "_slide\" type=\"slide\" axis=\"0 0 1\" range=\""
+      << Num(-patch.sink) << " 0\" stiffness=\"" << Num(stiffness)
+      << "\" springref=\"0\" damping=\""
+      << Num(2 * std::sqrt(stiffness * (mass + robot.TotalMass() / robot.leg_count))) << "\"/>\n";
+    x << "      <geom type=\"box\" size=\""
+      << Vec(patch.size.x() / 2, patch.size.y() / 2, kSoftPlatformThickness / 2) << "\" mass=\""
+      << Num(mass) << "\" group=\"2\" contype=\"1\" conaffinity=\"0\" rgba=\"0.45 0.6 0.3 1\"/>\n";
+    x << "    </body>\n";
+    ++k;
+  }
+  (void)scenario;
+}
+
+}  // namespace
+
+HfieldLayout PlanHfield(const Scenario& scenario, const TerrainMap& terrain) {
+  HfieldLayout hf;
+  std::optional<double> goal_x, goal_y;
+  if (scenario.goal.kind == Goal::Kind::kX) goal_x = scenario.goal.value;
+  if (scenario.goal.kind == Goal::Kind::kY) goal_y = scenario.goal.value;
+  hf.bounds = terrain.Extent(scenario.start_x, scenario.start_y, goal_x, goal_y, 1.5);
+  terrain.Sample(hf.bounds, scenario.physics.terrain_resolution, hf.heights, hf.rows, hf.cols);
+  const auto [lowest, highest] = std::minmax_element(hf.heights.begin(), hf.heights.end());
+  hf.z_base = std::min<double>(*lowest, -0.05);
+  hf.z_range = std::max<double>(*highest - hf.z_base, 0.01);
+  return hf;
+}
+
+double ReleaseHeight(const RobotModel& robot, const Scenario& scenario, const TerrainMap& terrain) {
+  const double c = std::cos(scenario.start_yaw), s = std::sin(scenario.start_yaw);
+  double needed = -1e9;
+  for (int i = 0; i < robot.leg_count; ++i) {
+    const Vec3& p = robot.legs[i].p_BF_reference;
+    const double wx = scenario.start_x + c * p.x() - s * p.y();
+    const double wy = scenario.start_y + s * p.x() + c * p.y();
+    const double radius = robot.legs[i].links[robot.legs[i].joint_count - 1].radius;
+    needed = std::max(needed, terrain.Height(wx, wy) - p.z() + radius);
+  }
+  return needed + kReleaseClearance;
+}
+
+std::string BuildMjcf(const RobotModel& robot, const Scenario& scenario, const TerrainMap& terrain,
+                      const HfieldLayout& hf) {
+  const PhysicsSettings& ph = scenario.physics;
+  std::ostringstream x;
+  x << "<mujoco model=\"" << robot.name << "\">\n";
+  x << "  <compiler autolimits=\"true\" angle=\"radian\"/>\n";
+  x << "  <option timestep=\"" << Num(ph.timestep)
+    << "\" integrator=\"Euler\" gravity=\"0 0 -9.81\"/>\n";
+  x << "  <visual><global offwidth=\"1920\" offheight=\"1080\"/></visual>\n";
+  x << "  <default>\n    <geom friction=\"" << Num(ph.friction) << " 0.005 0.0001\" solref=\""
+    << Num(ph.contact_timeconst) << " " << Num(ph.contact_dampratio)
+    << "\" rgba=\"0.8 0.6 0.2 1\"/>\n    <joint armature=\"0.0005\"/>\n"
+    << "  </default>\n";
+  const auto& b = hf.bounds;
+  x << "  <asset>\n    <hfield name=\"terrain\" nrow=\"" << hf.rows << "\" ncol=\"" << hf.cols
+    << "\" size=\"" << Num((b.x_max - b.x_min) / 2) << " " << Num((b.y_max - b.y_min) / 2) << " "
+    << Num(hf.z_range) << " 0.1\"/>\n  </asset>\n";
+  x << "  <worldbody>\n";
+  x << "    <light directional=\"true\" pos=\"0 0 3\" dir=\"0.3 0.2 -1\"/>\n";
+  WriteTerrain(x, terrain, hf, scenario, robot);
+
+  const Vec3 h = robot.body.size / 2;
+  x << "    <body name=\"torso\" pos=\""
+    << Vec(scenario.start_x, scenario.start_y, ReleaseHeight(robot, scenario, terrain))
+    << "\" quat=\"" << YawQuat(scenario.start_yaw) << "\">\n";
+  x << "      <freejoint name=\"root\"/>\n";
+  x << "      <inertial pos=\"0 0 0\" mass=\"" << Num(robot.body.inertial.mass)
+    << "\" diaginertia=\"" << Vec(robot.body.inertial.inertia_diag) << "\"/>\n";
+  x << "      <geom name=\"torso_geom\" type=\"box\" size=\"" << Vec(h)
+    << "\" contype=\"2\" conaffinity=\"1\" rgba=\"0.25 0.3 0.35 1\"/>\n";
+  WriteBodySensorsSites(x, robot);
+  for (int i = 0; i < robot.leg_count; ++i) WriteLeg(x, robot, i);
+  x << "    </body>\n  </worldbody>\n";
+
+  x << "  <actuator>\n";
+  for (int i = 0; i < robot.leg_count; ++i) {
+    const LegModel& leg = robot.legs[i];
+    for (int j = 0; j < leg.joint_count; ++j) {
+      const JointModel& joint = leg.joints[j];
+      x << "    <position name=\"leg" << i << "_servo" << j << "\" joint=\"leg" << i << "_joint"
+        << j << "\" kp=\"" << Num(ServoStiffness(joint)) << "\" ctrlrange=\""
+        << Num(joint.min_angle) << " " << Num(joint.max_angle) << "\" forcerange=\""
+        << Num(-joint.max_torque) << " " << Num(joint.max_torque) << "\"/>\n";
+    }
+  }
+  x << "  </actuator>\n  <sensor>\n";
+  for (int i = 0; i < robot.leg_count; ++i) {
+    x << "    <touch name=\"leg" << i << "_touch\" site=\"leg" << i << "_foot\"/>\n";
+  }
+  if (robot.sensors.body_contacts) {
+    for (int k = 0; k < 3; ++k)
+      x << "    <touch name=\"belly" << k << "_touch\" site=\"belly" << k << "\"/>\n";
+    x << "    <touch name=\"bumper_touch\" site=\"bumper\"/>\n";
+  }
+  x << "  </sensor>\n</mujoco>\n";
+  return x.str();
+}
+
+}  // namespace terrapod::sim

@@ -1,0 +1,61 @@
+#include "sim/result_json.h"
+
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+
+#include "terrapod/io/input_error.h"
+
+namespace terrapod::sim {
+namespace {
+
+nlohmann::json OrNull(const std::optional<double>& v) {
+  return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
+}
+
+}  // namespace
+
+nlohmann::json ToJson(const RunResult& r) {
+  const RunMetrics& m = r.metrics;
+  nlohmann::json steps = nlohmann::json::array();
+  for (int i = 0; i < m.leg_count; ++i) steps.push_back(m.steps[i]);
+  // a margin of -infinity (no foot down) is not JSON: say null
+  const std::optional<double> margin =
+      m.min_stability_margin && std::isfinite(*m.min_stability_margin) ? m.min_stability_margin
+                                                                       : std::nullopt;
+  return {
+      {"scenario", r.scenario},
+      {"robot", r.robot},
+      {"seed", r.seed},
+      {"sim_time", m.sim_time},
+      {"success", m.success},
+      {"goal_time", OrNull(m.goal_time)},
+      {"fell", m.fell},
+      {"stuck", m.stuck},
+      {"distance", m.distance},
+      {"displacement", {m.displacement.x(), m.displacement.y()}},
+      {"mean_speed", m.mean_speed},
+      {"yaw_change_deg", m.yaw_change * 180.0 / M_PI},
+      {"mean_yaw_rate_deg_s", m.mean_yaw_rate * 180.0 / M_PI},
+      {"steps", steps},
+      {"rule1_violations", m.rule1_violations},
+      {"min_stability_margin", OrNull(margin)},
+      {"all_feet_contact_time", OrNull(m.all_feet_contact_time)},
+      {"joint_limit_hits", m.joint_limit_hits},
+      {"direction_inversions", m.direction_inversions},
+      {"perf",
+       {{"controller_step_us_median", r.perf.controller_step_us_median},
+        {"physics_step_us_median", r.perf.physics_step_us_median},
+        {"realtime_factor", r.perf.realtime_factor}}},
+  };
+}
+
+void WriteJson(const nlohmann::json& json, const std::string& path) {
+  std::ofstream out(path);
+  if (!out) throw InputError(path + ": cannot write the result: " + std::strerror(errno));
+  out << json.dump(2) << "\n";
+  if (!out) throw InputError(path + ": cannot write the result: " + std::strerror(errno));
+}
+
+}  // namespace terrapod::sim

@@ -1,0 +1,75 @@
+// What a run measured, tick by tick, from the simulation's ground truth (not from the robot's
+// sensors): falls, progress toward the goal, distance and speed, support and stability, and the
+// Rule 1 check. Definitions are those of docs/results.md.
+#pragma once
+
+#include <array>
+#include <optional>
+#include <vector>
+
+#include "sim/world.h"
+#include "terrapod/controller.h"
+#include "terrapod/io/scenario.h"
+
+namespace terrapod::sim {
+
+struct RunMetrics {
+  double sim_time = 0.0;
+  bool success = false;
+  std::optional<double> goal_time;
+  bool fell = false;
+  bool stuck = false;
+  double distance = 0.0;
+  Eigen::Vector2d displacement = Eigen::Vector2d::Zero();
+  double mean_speed = 0.0;
+  double yaw_change = 0.0;  // rad, unwrapped
+  double mean_yaw_rate = 0.0;
+  std::array<int, kMaxLegs> steps{};
+  int leg_count = 0;
+  int rule1_violations = 0;
+  std::optional<double> min_stability_margin;
+  std::optional<double> all_feet_contact_time;
+  int joint_limit_hits = 0;
+  int direction_inversions = 0;
+};
+
+// Whether each foot touches the ground, from the simulation.
+std::array<bool, kMaxLegs> FeetOnGround(const World& world);
+
+// Signed distance from point c to the edge of the convex hull of the points (positive inside;
+// for fewer than 3 points, minus the distance to the segment or point). -infinity if none.
+double StabilityMargin(const std::vector<Eigen::Vector2d>& points, const Eigen::Vector2d& c);
+
+class MetricsRecorder {
+ public:
+  MetricsRecorder(const World& world, const Scenario& scenario);
+
+  // After each control tick at time t.
+  void Record(const World& world, const ControllerState& state, double t);
+  // True once the run should stop: goal reached, fallen or stuck.
+  bool Finished() const { return metrics_.success || metrics_.fell || metrics_.stuck; }
+  // The metrics, closed at time t (the success of a run without a goal is decided here).
+  RunMetrics Finish(double t);
+
+  const RunMetrics& metrics() const { return metrics_; }
+
+ private:
+  double GoalProgress(const World& world) const;
+
+  Scenario scenario_;
+  RunMetrics metrics_;
+  Eigen::Vector2d start_ = Eigen::Vector2d::Zero();
+  Eigen::Vector2d last_ = Eigen::Vector2d::Zero();
+  double last_yaw_ = 0.0;
+  double resting_since_ = -1.0;  // when the body came to rest on the ground, or -1
+  double best_progress_ = -1e9;
+  double progress_time_ = 0.0;  // last time the progress toward the goal improved
+};
+
+// Stuck: no progress toward the goal for this long.
+inline constexpr double kStuckTime = 20.0;  // s
+// Fallen: roll or pitch beyond this, or resting on the ground with too few feet this long.
+inline constexpr double kFallAngle = 60.0 * M_PI / 180.0;
+inline constexpr double kRestingFallTime = 2.0;  // s
+
+}  // namespace terrapod::sim

@@ -1,0 +1,40 @@
+#include "sim/servo_model.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace terrapod::sim {
+
+ServoModel::ServoModel(const World& world) {
+  const RobotModel& robot = world.robot();
+  targets_.leg_count = robot.leg_count;
+  for (int i = 0; i < robot.leg_count; ++i) targets_.q[i] = robot.legs[i].q_reference;
+}
+
+void ServoModel::SetTargets(const JointTargets& targets) {
+  for (int i = 0; i < targets_.leg_count; ++i) targets_.q[i] = targets.q[i];
+}
+
+void ServoModel::Slew(World& world) const {
+  const RobotModel& robot = world.robot();
+  const double dt = world.model()->opt.timestep;
+  mjData* d = world.data();
+  for (int i = 0; i < robot.leg_count; ++i) {
+    const LegModel& leg = robot.legs[i];
+    for (int j = 0; j < leg.joint_count; ++j) {
+      const JointModel& joint = leg.joints[j];
+      double& ctrl = d->ctrl[world.leg(i).actuator[j]];
+      const double target = std::clamp(targets_.q[i][j], joint.min_angle, joint.max_angle);
+      if (!std::isfinite(target)) continue;  // hold the last good target
+      const double step = joint.max_speed * dt;
+      ctrl += std::clamp(target - ctrl, -step, step);
+    }
+  }
+}
+
+bool ServoModel::Moving(const World& world, int leg, int joint) const {
+  const double ctrl = world.data()->ctrl[world.leg(leg).actuator[joint]];
+  return std::abs(targets_.q[leg][joint] - ctrl) > 1e-9;
+}
+
+}  // namespace terrapod::sim

@@ -1,0 +1,51 @@
+#include "sim/tick_log.h"
+
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+
+#include "terrapod/io/input_error.h"
+
+namespace terrapod::sim {
+
+TickLog::TickLog(const std::string& path, const RobotModel& robot)
+    : path_(path), out_(path), leg_count_(robot.leg_count) {
+  if (!out_) throw InputError(path + ": cannot write the log: " + std::strerror(errno));
+  out_ << "time,x,y,z,yaw,pitch,roll";
+  for (int i = 1; i <= robot.leg_count; ++i) {
+    const std::string l = "leg" + std::to_string(i) + "_";
+    out_ << "," << l << "phase," << l << "contact," << l << "target_x," << l << "target_y," << l
+         << "target_z";
+    for (int j = 0; j < kMaxJointsPerLeg; ++j) out_ << "," << l << "q" << j;
+    for (int j = 0; j < kMaxJointsPerLeg; ++j) out_ << "," << l << "load" << j;
+  }
+  out_ << "\n";
+  out_.precision(6);
+}
+
+void TickLog::Write(const TickView& tick) {
+  const mjData* d = tick.world.data();
+  const mjtNum* p = d->xpos + 3 * tick.world.torso_body();
+  const mjtNum* R = d->xmat + 9 * tick.world.torso_body();
+  out_ << tick.t << "," << p[0] << "," << p[1] << "," << p[2] << "," << std::atan2(R[3], R[0])
+       << "," << std::asin(-R[6]) << "," << std::atan2(R[7], R[8]);
+  const std::array<bool, kMaxLegs> on = FeetOnGround(tick.world);
+  for (int i = 0; i < leg_count_; ++i) {
+    const Vec3& target = tick.state.command.feet.p_BF[i];
+    out_ << "," << ToString(tick.state.phase[i]) << "," << (on[i] ? 1 : 0) << "," << target.x()
+         << "," << target.y() << "," << target.z();
+    const int joints = tick.world.robot().legs[i].joint_count;
+    for (int j = 0; j < kMaxJointsPerLeg; ++j) {
+      out_ << ",";
+      if (j < joints) out_ << d->qpos[tick.world.leg(i).qpos[j]];
+    }
+    for (int j = 0; j < kMaxJointsPerLeg; ++j) {
+      out_ << ",";
+      if (j < joints) out_ << d->actuator_force[tick.world.leg(i).actuator[j]];
+    }
+  }
+  out_ << "\n";
+  if (!out_) throw InputError(path_ + ": cannot write the log: " + std::strerror(errno));
+}
+
+}  // namespace terrapod::sim

@@ -1,0 +1,26 @@
+// The CSV log of a run, one row per control tick: time, body pose (world frame, m and rad, yaw
+// pitch roll as Rz Ry Rx), then per leg its phase, whether its foot touches the ground, its
+// foot target (body frame, m), its joint angles (rad) and loads (N m). Columns in
+// docs/results.md. The movement level (a later issue) adds the token holders.
+#pragma once
+
+#include <fstream>
+#include <string>
+
+#include "sim/scenario_runner.h"
+
+namespace terrapod::sim {
+
+class TickLog {
+ public:
+  // Opens `path` and writes the header; throws InputError naming the file if it cannot.
+  TickLog(const std::string& path, const RobotModel& robot);
+  void Write(const TickView& tick);
+
+ private:
+  std::string path_;
+  std::ofstream out_;
+  int leg_count_ = 0;
+};
+
+}  // namespace terrapod::sim

@@ -1,0 +1,377 @@
+#include "terrapod/io/scenario_file.h"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <numbers>
+#include <set>
+#include <sstream>
+
+#include "terrapod/io/input_error.h"
+#include "terrapod/io/robot_file.h"
+#include "yaml_reader.h"
+
+namespace terrapod {
+
+namespace {
+
+using Type = TerrainFeature::Type;
+
+constexpr double kRadPerDeg = std::numbers::pi / 180.0;
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kMultipleTolerance = 1e-9;  // s, control_period against a whole multiple
+constexpr int kMaxStairs = 100;
+constexpr int kTypeCount = static_cast<int>(Type::kSoft) + 1;
+
+std::string FormatNumber(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", value);
+  return text;
+}
+
+// ranges: the allowed values of one number, each end closed unless marked open
+
+struct Range {
+  double lo = -kInf;
+  double hi = kInf;
+  bool open_lo = false;
+  bool open_hi = false;
+  bool nonzero = false;
+
+  bool Contains(double v) const {
+    return (open_lo ? v > lo : v >= lo) && (open_hi ? v < hi : v <= hi) && !(nonzero && v == 0.0);
+  }
+  std::string Text(const std::string& unit) const {
+    std::string text = nonzero ? "a non-zero number " : "a number ";
+    if (hi == kInf) {
+      text += (open_lo ? "> " : ">= ") + FormatNumber(lo);
+    } else {
+      text += std::string("in ") + (open_lo ? "(" : "[") + FormatNumber(lo) + ", " +
+              FormatNumber(hi) + (open_hi ? ")" : "]");
+    }
+    return unit.empty() ? text : text + " (" + unit + ")";
+  }
+};
+
+constexpr Range kDuration{.lo = 0, .hi = 3600, .open_lo = true};
+constexpr Range kTime{.lo = 0};
+constexpr Range kUnit{.lo = -1, .hi = 1};  // speed and turn
+constexpr Range kRate{.lo = 0, .hi = 1};
+constexpr Range kNoise{.lo = 0};
+constexpr Range kTimestep{.lo = 1e-4, .hi = 0.01};
+constexpr double kMaxTimeconst = 0.1;  // s; the lower end is 2 timesteps
+constexpr Range kControlPeriod{.lo = 0, .hi = 0.1, .open_lo = true};
+constexpr Range kFriction{.lo = 0, .hi = 5, .open_lo = true};
+constexpr Range kDampRatio{.lo = 0, .hi = 10, .open_lo = true};
+constexpr Range kResolution{.lo = 0.002, .hi = 0.1};
+constexpr Range kStepHeight{.lo = -1, .hi = 1, .nonzero = true};
+constexpr Range kHeight{.lo = 0, .hi = 2, .open_lo = true};  // box and wall height, depths
+constexpr Range kDitchWidth{.lo = 0, .hi = 5, .open_lo = true};
+constexpr Range kSlopeLength{.lo = 0, .hi = 20, .open_lo = true};
+constexpr Range kSlopeAngle{.lo = -45, .hi = 45, .nonzero = true};
+constexpr Range kAmplitude{.lo = 0, .hi = 0.5, .open_lo = true};
+constexpr Range kCell{.lo = 0.005, .hi = 1};
+constexpr Range kRise{.lo = -0.5, .hi = 0.5, .nonzero = true};
+constexpr Range kRun{.lo = 0, .hi = 2, .open_lo = true};
+constexpr Range kSink{.lo = 0, .hi = 0.5, .open_lo = true};
+
+double Checked(const YamlReader& value, const Range& range, const std::string& unit) {
+  const double v = value.AsDouble();
+  if (!range.Contains(v)) value.Fail(range.Text(unit));
+  return v;
+}
+
+// An optional number: `fallback` when the key is absent or empty.
+double Checked(const YamlReader& map, std::string_view key, const Range& range,
+               const std::string& unit, double fallback) {
+  const YamlReader value = map[key];
+  return value.present() ? Checked(value, range, unit) : fallback;
+}
+
+Eigen::Vector2d Size(const YamlReader& value) {
+  const Eigen::Vector2d size = value.AsVec2();
+  if (!(size.minCoeff() > 0.0)) value.Fail("2 numbers > 0 (m)");
+  return size;
+}
+
+Eigen::Vector2d Interval(const YamlReader& value) {
+  const std::array<double, 2> interval = value.AsInterval();
+  return Eigen::Vector2d(interval[0], interval[1]);
+}
+
+// robot: a file relative to the scenario's folder, or the name of a shipped robot
+
+std::string ShippedRobots() {
+  std::set<std::string> names;
+  std::error_code error;
+  for (const auto& entry : std::filesystem::directory_iterator(
+           std::filesystem::path(TERRAPOD_SOURCE_DIR) / "robots", error)) {
+    if (entry.path().extension() == ".yaml") names.insert(entry.path().stem().string());
+  }
+  std::string text;
+  for (const std::string& name : names) text += (text.empty() ? "" : ", ") + name;
+  return text.empty() ? "none found" : text;
+}
+
+std::string ReadRobot(const YamlReader& value, const std::string& base_dir) {
+  const std::string name = value.AsString();
+  std::error_code error;
+  const std::filesystem::path path = std::filesystem::path(base_dir) / name;
+  if (!name.empty() && std::filesystem::is_regular_file(path, error)) {
+    return path.lexically_normal().string();
+  }
+  if (!name.empty() && name.find('/') == std::string::npos) {
+    try {
+      return ResolveRobotPath(name);
+    } catch (const InputError&) {
+      // reported below, with the line
+    }
+  }
+  value.Fail("a robot file (relative to the scenario's folder) or a shipped robot (" +
+             ShippedRobots() + ")");
+}
+
+// terrain
+
+Type ReadType(const YamlReader& value) {
+  const std::string name = value.AsString();
+  std::string known;
+  for (int i = 0; i < kTypeCount; ++i) {
+    const Type type = static_cast<Type>(i);
+    if (name == ToString(type)) return type;
+    known += (known.empty() ? "" : ", ") + std::string(ToString(type));
+  }
+  value.Fail("a terrain type: one of " + known);
+}
+
+TerrainFeature ReadFeature(const YamlReader& entry) {
+  TerrainFeature f;
+  f.line = entry.line();
+  f.type = ReadType(entry["type"]);
+  switch (f.type) {
+    case Type::kFlat:
+      entry.ExpectKeys({"type"});
+      break;
+    case Type::kStep:
+      entry.ExpectKeys({"type", "x", "height"});
+      f.x = entry.Double("x");
+      f.height = Checked(entry["height"], kStepHeight, "m");
+      break;
+    case Type::kBox:
+      entry.ExpectKeys({"type", "center", "size", "height"});
+      f.center = entry["center"].AsVec2();
+      f.size = Size(entry["size"]);
+      f.height = Checked(entry["height"], kHeight, "m");
+      break;
+    case Type::kHole:
+      entry.ExpectKeys({"type", "center", "size", "depth"});
+      f.center = entry["center"].AsVec2();
+      f.size = Size(entry["size"]);
+      f.depth = Checked(entry["depth"], kHeight, "m");
+      break;
+    case Type::kDitch:
+      entry.ExpectKeys({"type", "x", "width", "depth"});
+      f.x = entry.Double("x");
+      f.width = Checked(entry["width"], kDitchWidth, "m");
+      f.depth = Checked(entry["depth"], kHeight, "m");
+      break;
+    case Type::kWall:
+      entry.ExpectKeys({"type", "x", "height"});
+      f.x = entry.Double("x");
+      f.height = Checked(entry["height"], kHeight, "m");
+      break;
+    case Type::kCliff:
+      entry.ExpectKeys({"type", "x"});
+      f.x = entry.Double("x");
+      break;
+    case Type::kSlope:
+      entry.ExpectKeys({"type", "x", "length", "angle_deg"});
+      f.x = entry.Double("x");
+      f.length = Checked(entry["length"], kSlopeLength, "m");
+      f.angle = Checked(entry["angle_deg"], kSlopeAngle, "deg") * kRadPerDeg;
+      break;
+    case Type::kRough:
+      entry.ExpectKeys({"type", "x", "y", "amplitude", "cell"});
+      f.x_range = Interval(entry["x"]);
+      if (entry["y"].present()) f.y_range = Interval(entry["y"]);
+      f.amplitude = Checked(entry["amplitude"], kAmplitude, "m");
+      f.cell = Checked(entry["cell"], kCell, "m");
+      break;
+    case Type::kStairs: {
+      entry.ExpectKeys({"type", "x", "count", "rise", "run"});
+      f.x = entry.Double("x");
+      const YamlReader count = entry["count"];
+      f.count = count.AsInt();
+      if (f.count < 1 || f.count > kMaxStairs) {
+        count.Fail("a whole number in [1, " + std::to_string(kMaxStairs) + "]");
+      }
+      f.rise = Checked(entry["rise"], kRise, "m");
+      f.run = Checked(entry["run"], kRun, "m");
+      break;
+    }
+    case Type::kSoft:
+      entry.ExpectKeys({"type", "center", "size", "sink"});
+      f.center = entry["center"].AsVec2();
+      f.size = Size(entry["size"]);
+      f.sink = Checked(entry["sink"], kSink, "m");
+      break;
+  }
+  return f;
+}
+
+// the rest of the top level
+
+std::vector<ScenarioCommand> ReadCommands(const YamlReader& list) {
+  std::vector<ScenarioCommand> commands;
+  if (list.present()) {
+    for (const YamlReader& entry : list.AsList()) {
+      entry.ExpectKeys({"t", "speed", "turn"});
+      ScenarioCommand command;
+      const YamlReader t = entry["t"];
+      command.t = Checked(t, kTime, "s");
+      if (!commands.empty() && !(command.t > commands.back().t)) {
+        t.Fail("a time after " + FormatNumber(commands.back().t) +
+               " s, the t of the command before");
+      }
+      command.speed = Checked(entry["speed"], kUnit, "");
+      command.turn = Checked(entry["turn"], kUnit, "");
+      commands.push_back(command);
+    }
+  }
+  if (commands.empty() || commands.front().t > 0.0)
+    commands.insert(commands.begin(), ScenarioCommand{});
+  return commands;
+}
+
+Levels ReadLevels(const YamlReader& map) {
+  map.ExpectKeys({"posture", "terrain", "movement", "drive"});
+  Levels levels;
+  levels.posture = map.OptionalBool("posture").value_or(levels.posture);
+  levels.terrain = map.OptionalBool("terrain").value_or(levels.terrain);
+  levels.movement = map.OptionalBool("movement").value_or(levels.movement);
+  levels.drive = map.OptionalBool("drive").value_or(levels.drive);
+  return levels;
+}
+
+Faults ReadFaults(const YamlReader& map) {
+  map.ExpectKeys({"missed_contact_rate", "load_noise", "angle_noise"});
+  Faults faults;
+  faults.missed_contact_rate = Checked(map, "missed_contact_rate", kRate, "", 0.0);
+  faults.load_noise = Checked(map, "load_noise", kNoise, "N m", 0.0);
+  faults.angle_noise = Checked(map, "angle_noise", kNoise, "rad", 0.0);
+  return faults;
+}
+
+Goal ReadGoal(const YamlReader& value) {
+  const std::string expected = "none or a map with exactly one of x, y, yaw_deg";
+  Goal goal;
+  if (!value.present()) return goal;
+  if (!value.IsMap()) {
+    if (!value.IsScalar() || value.AsString() != "none") value.Fail(expected);
+    return goal;
+  }
+  value.ExpectKeys({"x", "y", "yaw_deg"});
+  const auto entries = value.AsEntries();
+  if (entries.size() != 1) value.Fail(expected);
+  const auto& [key, number] = entries.front();
+  goal.value = number.AsDouble();
+  if (key == "x") {
+    goal.kind = Goal::Kind::kX;
+  } else if (key == "y") {
+    goal.kind = Goal::Kind::kY;
+  } else {
+    goal.kind = Goal::Kind::kYaw;
+    goal.value *= kRadPerDeg;
+  }
+  return goal;
+}
+
+PhysicsSettings ReadPhysics(const YamlReader& map) {
+  map.ExpectKeys({"timestep", "control_period", "friction", "contact_timeconst",
+                  "contact_dampratio", "terrain_resolution"});
+  PhysicsSettings p;
+  const YamlReader timestep = map["timestep"];
+  p.timestep = Checked(map, "timestep", kTimestep, "s", p.timestep);
+  p.friction = Checked(map, "friction", kFriction, "", p.friction);
+  p.contact_dampratio = Checked(map, "contact_dampratio", kDampRatio, "", p.contact_dampratio);
+  p.terrain_resolution = Checked(map, "terrain_resolution", kResolution, "m", p.terrain_resolution);
+
+  // the control period and the contact time constant depend on the timestep; a default that does
+  // not fit is the timestep's fault
+  auto whole_multiple = [&](double period) {
+    const double steps = std::round(period / p.timestep);
+    return steps >= 1.0 && std::abs(period - steps * p.timestep) <= kMultipleTolerance;
+  };
+  const YamlReader period = map["control_period"];
+  if (period.present()) {
+    p.control_period = Checked(period, kControlPeriod, "s");
+    if (!whole_multiple(p.control_period)) {
+      period.Fail("a whole multiple of the timestep " + FormatNumber(p.timestep) + " s");
+    }
+  } else if (!whole_multiple(p.control_period)) {
+    timestep.Fail("a timestep that divides the control_period " + FormatNumber(p.control_period) +
+                  " s");
+  }
+  const YamlReader timeconst = map["contact_timeconst"];
+  if (timeconst.present()) {
+    const Range range{.lo = 2.0 * p.timestep, .hi = kMaxTimeconst};
+    p.contact_timeconst = Checked(timeconst, range, "s, at least 2 timesteps for MuJoCo");
+  } else if (p.contact_timeconst < 2.0 * p.timestep) {
+    timestep.Fail("a timestep at most half the contact_timeconst " +
+                  FormatNumber(p.contact_timeconst) + " s, as MuJoCo needs");
+  }
+  return p;
+}
+
+}  // namespace
+
+Scenario ParseScenarioYaml(const std::string& text, const std::string& file_name,
+                           const std::string& base_dir) {
+  const YamlReader root = YamlReader::Parse(text, file_name);
+  root.ExpectKeys({"name", "robot", "duration", "seed", "start", "levels", "terrain", "commands",
+                   "faults", "goal", "physics"});
+  Scenario scenario;
+  scenario.file = file_name;
+  const YamlReader name = root["name"];
+  scenario.name = name.AsString();
+  if (scenario.name.empty()) name.Fail("a non-empty name");
+  scenario.robot_file = ReadRobot(root["robot"], base_dir);
+  scenario.duration = Checked(root, "duration", kDuration, "s", scenario.duration);
+  if (root["seed"].present()) scenario.seed = root["seed"].AsUnsigned();
+
+  const YamlReader start = root["start"];
+  if (start.present()) {
+    start.ExpectKeys({"x", "y", "yaw_deg"});
+    scenario.start_x = start.OptionalDouble("x").value_or(0.0);
+    scenario.start_y = start.OptionalDouble("y").value_or(0.0);
+    scenario.start_yaw = start.OptionalDouble("yaw_deg").value_or(0.0) * kRadPerDeg;
+  }
+  if (root["levels"].present()) scenario.levels = ReadLevels(root["levels"]);
+  const YamlReader terrain = root["terrain"];
+  if (terrain.present()) {
+    for (const YamlReader& entry : terrain.AsList()) scenario.terrain.push_back(ReadFeature(entry));
+  }
+  scenario.commands = ReadCommands(root["commands"]);
+  if (root["faults"].present()) scenario.faults = ReadFaults(root["faults"]);
+  scenario.goal = ReadGoal(root["goal"]);
+  if (root["physics"].present()) scenario.physics = ReadPhysics(root["physics"]);
+  return scenario;
+}
+
+Scenario LoadScenarioFile(const std::string& path) {
+  if (std::filesystem::is_directory(path)) {
+    throw InputError(path + ": cannot read the file: it is a directory");
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path + ": cannot open the file: " + std::strerror(errno));
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw InputError(path + ": cannot read the file: " + std::strerror(errno));
+  return ParseScenarioYaml(text.str(), path, std::filesystem::path(path).parent_path().string());
+}
+
+}  // namespace terrapod

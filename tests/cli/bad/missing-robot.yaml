@@ -1,0 +1,2 @@
+name: bad
+robot: no-such-robot

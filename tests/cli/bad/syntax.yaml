@@ -1,0 +1,2 @@
+name: bad
+robot: [genghis2

@@ -1,0 +1,4 @@
+name: bad
+robot: genghis2
+terrain:
+  - {type: lava, x: 1}

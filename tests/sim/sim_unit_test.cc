@@ -1,0 +1,150 @@
+// Unit tests of the simulator's parts: the generated model, the servo model, the sensors and
+// the metrics' geometry.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "sim/run_metrics.h"
+#include "sim/sensor_model.h"
+#include "sim/servo_model.h"
+#include "sim/world.h"
+#include "terrapod/io/robot_file.h"
+
+namespace terrapod::sim {
+namespace {
+
+Scenario FlatScenario(const std::string& robot) {
+  Scenario s;
+  s.name = "unit";
+  s.robot_file = ResolveRobotPath(robot);
+  return s;
+}
+
+TEST(StabilityMargin, IsTheDistanceToTheNearestEdgeInsideAndNegativeOutside) {
+  const std::vector<Eigen::Vector2d> square = {{0, 0}, {2, 0}, {2, 2}, {0, 2}, {1, 1}};
+  EXPECT_NEAR(StabilityMargin(square, {1, 1}), 1.0, 1e-12);
+  EXPECT_NEAR(StabilityMargin(square, {0.5, 1}), 0.5, 1e-12);
+  EXPECT_NEAR(StabilityMargin(square, {3, 1}), -1.0, 1e-12);
+  EXPECT_NEAR(StabilityMargin({{0, 0}, {2, 0}}, {1, 1}), -1.0, 1e-12);  // two feet: a line
+  EXPECT_NEAR(StabilityMargin({{0, 0}}, {0, 3}), -3.0, 1e-12);
+  EXPECT_EQ(StabilityMargin({}, {0, 0}), -INFINITY);
+}
+
+TEST(World, ModelHasTheRobotFilesMassesAndJointRanges) {
+  for (const char* name : {"genghis2", "hexapod3", "quadruped3"}) {
+    const RobotModel robot = LoadRobotFile(ResolveRobotPath(name));
+    const World world(robot, FlatScenario(name));
+    const mjModel* m = world.model();
+    EXPECT_NEAR(m->body_subtreemass[world.torso_body()], robot.TotalMass(), 1e-9) << name;
+    for (int i = 0; i < robot.leg_count; ++i) {
+      for (int j = 0; j < robot.legs[i].joint_count; ++j) {
+        const int joint = mj_name2id(
+            m, mjOBJ_JOINT, ("leg" + std::to_string(i) + "_joint" + std::to_string(j)).c_str());
+        EXPECT_NEAR(m->jnt_range[2 * joint], robot.legs[i].joints[j].min_angle, 1e-9);
+        EXPECT_NEAR(m->jnt_range[2 * joint + 1], robot.legs[i].joints[j].max_angle, 1e-9);
+        const int servo = world.leg(i).actuator[j];
+        EXPECT_NEAR(m->actuator_forcerange[2 * servo + 1], robot.legs[i].joints[j].max_torque,
+                    1e-9);
+      }
+    }
+  }
+}
+
+TEST(World, ReleasesTheRobotInItsReferencePostureAboveTheGround) {
+  const RobotModel robot = LoadRobotFile(ResolveRobotPath("genghis2"));
+  World world(robot, FlatScenario("genghis2"));
+  for (int i = 0; i < robot.leg_count; ++i) {
+    const mjtNum* foot = world.data()->site_xpos + 3 * world.leg(i).foot_site;
+    EXPECT_GT(foot[2], 0.0);
+    EXPECT_LT(foot[2], 0.03);
+  }
+}
+
+TEST(ServoModel, SlewsNoFasterThanTheServoSpeedLimit) {
+  const RobotModel robot = LoadRobotFile(ResolveRobotPath("genghis2"));
+  World world(robot, FlatScenario("genghis2"));
+  ServoModel servos(world);
+  JointTargets far;
+  far.leg_count = robot.leg_count;
+  for (int i = 0; i < robot.leg_count; ++i) {
+    far.q[i] = robot.legs[i].q_reference;
+    far.q[i][0] = robot.legs[i].joints[0].max_angle;
+  }
+  servos.SetTargets(far);
+  const double dt = world.model()->opt.timestep;
+  const double before = world.data()->ctrl[world.leg(0).actuator[0]];
+  servos.Slew(world);
+  const double after = world.data()->ctrl[world.leg(0).actuator[0]];
+  EXPECT_NEAR(after - before, robot.legs[0].joints[0].max_speed * dt, 1e-12);
+  EXPECT_TRUE(servos.Moving(world, 0, 0));
+  for (int s = 0; s < 2000; ++s) servos.Slew(world);
+  EXPECT_NEAR(world.data()->ctrl[world.leg(0).actuator[0]], robot.legs[0].joints[0].max_angle,
+              1e-12);
+  EXPECT_FALSE(servos.Moving(world, 0, 0));
+}
+
+TEST(SensorModel, GenghisLoadsAreValidOnlyWhileTheJointIsStill) {
+  const RobotModel robot = LoadRobotFile(ResolveRobotPath("genghis2"));
+  World world(robot, FlatScenario("genghis2"));
+  ServoModel servos(world);
+  SensorModel sensors(world, Faults{}, 1);
+  for (int s = 0; s < 1500; ++s) {  // land and settle
+    servos.Slew(world);
+    world.Step();
+  }
+  SensorFrame frame = sensors.Read(world, servos);
+  EXPECT_FALSE(frame.has_foot_contacts);
+  EXPECT_TRUE(frame.load_valid[0][1]);
+  EXPECT_GT(std::abs(frame.load[0][1]), 0.05);  // the pitch servo carries the body
+  JointTargets moved;
+  moved.leg_count = robot.leg_count;
+  for (int i = 0; i < robot.leg_count; ++i) moved.q[i] = robot.legs[i].q_reference;
+  moved.q[0][1] += 0.3;
+  servos.SetTargets(moved);
+  servos.Slew(world);
+  world.Step();
+  frame = sensors.Read(world, servos);
+  EXPECT_FALSE(frame.load_valid[0][1]);
+  EXPECT_TRUE(frame.load_valid[1][1]);
+}
+
+TEST(SensorModel, FootSwitchesFeelTheGroundAndMissedDetectionsFollowTheRate) {
+  const RobotModel robot = LoadRobotFile(ResolveRobotPath("genghis2-contacts"));
+  World world(robot, FlatScenario("genghis2-contacts"));
+  ServoModel servos(world);
+  SensorModel exact(world, Faults{}, 1);
+  SensorModel faulty(world, Faults{0.25, 0.0, 0.0}, 1);
+  EXPECT_FALSE(exact.Read(world, servos).foot_contact[0]);  // released above the ground
+  for (int s = 0; s < 1500; ++s) {
+    servos.Slew(world);
+    world.Step();
+  }
+  for (int i = 0; i < robot.leg_count; ++i) EXPECT_TRUE(exact.Read(world, servos).foot_contact[i]);
+  int missed = 0, reads = 0;
+  for (int k = 0; k < 2000; ++k) {
+    const SensorFrame f = faulty.Read(world, servos);
+    for (int i = 0; i < robot.leg_count; ++i, ++reads) missed += !f.foot_contact[i];
+  }
+  EXPECT_NEAR(static_cast<double>(missed) / reads, 0.25, 0.02);
+}
+
+TEST(SensorModel, InclinometerReadsTheBodyPitch) {
+  const RobotModel robot = LoadRobotFile(ResolveRobotPath("genghis2"));
+  World world(robot, FlatScenario("genghis2"));
+  ServoModel servos(world);
+  SensorModel sensors(world, Faults{}, 1);
+  // turn the free body nose down by 0.2 rad about y
+  mjtNum* quat = world.data()->qpos + 3;
+  quat[0] = std::cos(0.1);
+  quat[1] = 0;
+  quat[2] = std::sin(0.1);
+  quat[3] = 0;
+  mj_forward(world.model(), world.data());
+  const SensorFrame frame = sensors.Read(world, servos);
+  EXPECT_TRUE(frame.has_pitch);
+  EXPECT_FALSE(frame.has_roll);
+  EXPECT_NEAR(frame.pitch, 0.2, 1e-9);
+}
+
+}  // namespace
+}  // namespace terrapod::sim

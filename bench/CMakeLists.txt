@@ -1,3 +1,5 @@
 add_executable(posture_bench posture_bench.cc)
 target_link_libraries(posture_bench PRIVATE terrapod_io terrapod_controller benchmark::benchmark)
-add_custom_target(benchmarks DEPENDS posture_bench)
+add_executable(sim_bench sim_bench.cc)
+target_link_libraries(sim_bench PRIVATE terrapod_sim benchmark::benchmark)
+add_custom_target(benchmarks DEPENDS posture_bench sim_bench)

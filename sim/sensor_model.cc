@@ -61,7 +61,7 @@ SensorFrame SensorModel::Read(const World& world, const ServoModel& servos) {
     for (int j = 0; j < robot.legs[i].joint_count; ++j) {
       frame.q[i][j] = d->qpos[leg.qpos[j]] + Gaussian(faults_.angle_noise);
       frame.load[i][j] = d->actuator_force[leg.actuator[j]] + Gaussian(faults_.load_noise);
-      const bool still = std::abs(d->qvel[leg.dof[j]]) < kStillSpeed && !servos.Moving(world, i, j);
+      const bool still = std::abs(d->qvel[leg.dof[j]]) < kStillSpeed && !servos.Moving(i, j);
       frame.load_valid[i][j] = !missed && (!suite.load_valid_only_when_still || still);
     }
     frame.foot_contact[i] = suite.foot_contacts && !missed && Touch(world, leg.touch_adr);

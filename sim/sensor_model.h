@@ -4,7 +4,7 @@
 // loads, missed contact detections) drawn from the scenario's seed.
 //
 // Where the robot senses load through motor current (Genghis II), a joint's load reading is
-// valid only while the joint is still: not being slewed by its servo and turning slower than
+// valid only while the joint is still: neither driven by its servo nor turning faster than
 // kStillSpeed.
 #pragma once
 
@@ -18,7 +18,6 @@
 
 namespace terrapod::sim {
 
-inline constexpr double kStillSpeed = 0.05;      // rad/s
 inline constexpr double kTouchThreshold = 0.05;  // N, least normal force a contact sensor feels
 
 class SensorModel {

@@ -5,7 +5,7 @@
 
 namespace terrapod::sim {
 
-ServoModel::ServoModel(const World& world) {
+ServoModel::ServoModel(const World& world) : dt_(world.model()->opt.timestep) {
   const RobotModel& robot = world.robot();
   targets_.leg_count = robot.leg_count;
   for (int i = 0; i < robot.leg_count; ++i) targets_.q[i] = robot.legs[i].q_reference;
@@ -15,7 +15,7 @@ void ServoModel::SetTargets(const JointTargets& targets) {
   for (int i = 0; i < targets_.leg_count; ++i) targets_.q[i] = targets.q[i];
 }
 
-void ServoModel::Slew(World& world) const {
+void ServoModel::Slew(World& world) {
   const RobotModel& robot = world.robot();
   const double dt = world.model()->opt.timestep;
   mjData* d = world.data();
@@ -27,14 +27,14 @@ void ServoModel::Slew(World& world) const {
       const double target = std::clamp(targets_.q[i][j], joint.min_angle, joint.max_angle);
       if (!std::isfinite(target)) continue;  // hold the last good target
       const double step = joint.max_speed * dt;
-      ctrl += std::clamp(target - ctrl, -step, step);
+      last_slew_[i][j] = std::clamp(target - ctrl, -step, step);
+      ctrl += last_slew_[i][j];
     }
   }
 }
 
-bool ServoModel::Moving(const World& world, int leg, int joint) const {
-  const double ctrl = world.data()->ctrl[world.leg(leg).actuator[joint]];
-  return std::abs(targets_.q[leg][joint] - ctrl) > 1e-9;
+bool ServoModel::Moving(int leg, int joint) const {
+  return std::abs(last_slew_[leg][joint]) > kStillSpeed * dt_;
 }
 
 }  // namespace terrapod::sim

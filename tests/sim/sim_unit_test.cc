@@ -76,11 +76,11 @@ TEST(ServoModel, SlewsNoFasterThanTheServoSpeedLimit) {
   servos.Slew(world);
   const double after = world.data()->ctrl[world.leg(0).actuator[0]];
   EXPECT_NEAR(after - before, robot.legs[0].joints[0].max_speed * dt, 1e-12);
-  EXPECT_TRUE(servos.Moving(world, 0, 0));
+  EXPECT_TRUE(servos.Moving(0, 0));
   for (int s = 0; s < 2000; ++s) servos.Slew(world);
   EXPECT_NEAR(world.data()->ctrl[world.leg(0).actuator[0]], robot.legs[0].joints[0].max_angle,
               1e-12);
-  EXPECT_FALSE(servos.Moving(world, 0, 0));
+  EXPECT_FALSE(servos.Moving(0, 0));
 }
 
 TEST(SensorModel, GenghisLoadsAreValidOnlyWhileTheJointIsStill) {

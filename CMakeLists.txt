@@ -32,8 +32,19 @@ add_library(terrapod_posture
   src/posture/balances.cc)
 target_link_libraries(terrapod_posture PUBLIC terrapod_model)
 
+add_library(terrapod_terrain
+  src/terrain/foot_support.cc
+  src/terrain/leg_motion.cc
+  src/terrain/ground_accommodation.cc
+  src/terrain/foothold_search.cc
+  src/terrain/slope_adaptation.cc
+  src/terrain/obstacle_avoidance.cc
+  src/terrain/extreme_situations.cc
+  src/terrain/terrain_level.cc)
+target_link_libraries(terrapod_terrain PUBLIC terrapod_posture terrapod_model)
+
 add_library(terrapod_controller src/controller.cc)
-target_link_libraries(terrapod_controller PUBLIC terrapod_posture terrapod_model)
+target_link_libraries(terrapod_controller PUBLIC terrapod_terrain terrapod_posture terrapod_model)
 
 add_library(terrapod_io src/io/input_error.cc src/io/yaml_reader.cc src/io/robot_file.cc
   src/io/scenario.cc src/io/scenario_file.cc)

@@ -146,21 +146,47 @@ HfieldLayout PlanHfield(const Scenario& scenario, const TerrainMap& terrain) {
   return hf;
 }
 
-double ReleaseHeight(const RobotModel& robot, const Scenario& scenario, const TerrainMap& terrain) {
+Release PlanRelease(const RobotModel& robot, const Scenario& scenario, const TerrainMap& terrain) {
   const double c = std::cos(scenario.start_yaw), s = std::sin(scenario.start_yaw);
-  double needed = -1e9;
+  std::array<double, kMaxLegs> ground{};  // under each reference foot, plus the foot's radius
   for (int i = 0; i < robot.leg_count; ++i) {
-    const Vec3& p = robot.legs[i].p_BF_reference;
-    const double wx = scenario.start_x + c * p.x() - s * p.y();
-    const double wy = scenario.start_y + s * p.x() + c * p.y();
-    const double radius = robot.legs[i].links[robot.legs[i].joint_count - 1].radius;
-    needed = std::max(needed, terrain.Height(wx, wy) - p.z() + radius);
+    const LegModel& leg = robot.legs[i];
+    const Vec3& p = leg.p_BF_reference;
+    ground[i] = terrain.Height(scenario.start_x + c * p.x() - s * p.y(),
+                               scenario.start_y + s * p.x() + c * p.y()) +
+                leg.links[leg.joint_count - 1].radius + kReleaseClearance;
   }
-  return needed + kReleaseClearance;
+  std::array<double, kMaxLegs> sorted = ground;
+  std::sort(sorted.begin(), sorted.begin() + robot.leg_count);
+  const int n = robot.leg_count;
+  const double median = (sorted[(n - 1) / 2] + sorted[n / 2]) / 2;
+  double reference_z = 0.0;
+  for (int i = 0; i < n; ++i) reference_z += robot.legs[i].p_BF_reference.z() / n;
+
+  Release release;
+  release.body_z = median - reference_z;
+  for (int i = 0; i < n; ++i) {
+    const LegModel& leg = robot.legs[i];
+    release.q[i] = leg.q_reference;
+    const double needed_z = ground[i] - release.body_z;  // body frame
+    if (needed_z <= leg.p_BF_reference.z()) continue;
+    Vec3 raised = leg.p_BF_reference;
+    raised.z() = needed_z;
+    const IkResult ik = leg.joint_count == 3 ? InverseKinematics(leg, raised)
+                                             : InverseKinematicsXZ(leg, raised, leg.q_reference);
+    if (ik.status == IkStatus::kOk) {
+      release.q[i] = ik.q;
+    } else {
+      // out of the leg's reach: lift the whole body instead
+      release.body_z += needed_z - ForwardKinematics(leg, ik.q).z();
+      release.q[i] = ik.q;
+    }
+  }
+  return release;
 }
 
 std::string BuildMjcf(const RobotModel& robot, const Scenario& scenario, const TerrainMap& terrain,
-                      const HfieldLayout& hf) {
+                      const HfieldLayout& hf, const Release& release) {
   const PhysicsSettings& ph = scenario.physics;
   std::ostringstream x;
   x << "<mujoco model=\"" << robot.name << "\">\n";
@@ -182,7 +208,7 @@ std::string BuildMjcf(const RobotModel& robot, const Scenario& scenario, const T
 
   const Vec3 h = robot.body.size / 2;
   x << "    <body name=\"torso\" pos=\""
-    << Vec(scenario.start_x, scenario.start_y, ReleaseHeight(robot, scenario, terrain))
+    << Vec(scenario.start_x, scenario.start_y, release.body_z)
     << "\" quat=\"" << YawQuat(scenario.start_yaw) << "\">\n";
   x << "      <freejoint name=\"root\"/>\n";
   x << "      <inertial pos=\"0 0 0\" mass=\"" << Num(robot.body.inertial.mass)

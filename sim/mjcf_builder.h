@@ -17,6 +17,7 @@
 
 #include "sim/terrain_map.h"
 #include "terrapod/io/scenario.h"
+#include "terrapod/model/leg_kinematics.h"
 #include "terrapod/model/robot_model.h"
 
 namespace terrapod::sim {
@@ -33,13 +34,18 @@ struct HfieldLayout {
 
 HfieldLayout PlanHfield(const Scenario& scenario, const TerrainMap& terrain);
 
-// The release height of the body: the lowest foot of the reference posture this far above the
-// highest ground under any foot.
+// How the robot is released: level, its body at the reference height above the median ground
+// under its feet, each leg in the reference posture except those over higher ground, which are
+// raised to clear it. Every foot starts kReleaseClearance above the ground under it or higher.
 inline constexpr double kReleaseClearance = 0.01;  // m
-double ReleaseHeight(const RobotModel& robot, const Scenario& scenario, const TerrainMap& terrain);
+struct Release {
+  double body_z = 0.0;  // world frame, m
+  std::array<JointAngles, kMaxLegs> q{};
+};
+Release PlanRelease(const RobotModel& robot, const Scenario& scenario, const TerrainMap& terrain);
 
 std::string BuildMjcf(const RobotModel& robot, const Scenario& scenario, const TerrainMap& terrain,
-                      const HfieldLayout& hfield);
+                      const HfieldLayout& hfield, const Release& release);
 
 // Position servo stiffness: the servo reaches its torque limit this far from its target.
 inline constexpr double kServoSaturationAngle = 0.1;  // rad

@@ -8,7 +8,7 @@ namespace terrapod::sim {
 ServoModel::ServoModel(const World& world) : dt_(world.model()->opt.timestep) {
   const RobotModel& robot = world.robot();
   targets_.leg_count = robot.leg_count;
-  for (int i = 0; i < robot.leg_count; ++i) targets_.q[i] = robot.legs[i].q_reference;
+  for (int i = 0; i < robot.leg_count; ++i) targets_.q[i] = world.release().q[i];
 }
 
 void ServoModel::SetTargets(const JointTargets& targets) {

@@ -23,7 +23,8 @@ void KeepWarning(const char* message) { g_last_warning = message; }
 World::World(const RobotModel& robot, const Scenario& scenario)
     : robot_(robot), terrain_(scenario.terrain, scenario.seed) {
   hfield_ = PlanHfield(scenario, terrain_);
-  mjcf_ = BuildMjcf(robot_, scenario, terrain_, hfield_);
+  release_ = PlanRelease(robot_, scenario, terrain_);
+  mjcf_ = BuildMjcf(robot_, scenario, terrain_, hfield_, release_);
 
   auto vfs = std::make_unique<mjVFS>();
   mj_defaultVFS(vfs.get());
@@ -49,9 +50,9 @@ World::World(const RobotModel& robot, const Scenario& scenario)
       legs_[i].dof[j] = model_->jnt_dofadr[joint];
       legs_[i].actuator[j] = Id(model_, mjOBJ_ACTUATOR, leg + "_servo" + std::to_string(j));
       legs_[i].geom[j] = Id(model_, mjOBJ_GEOM, leg + "_geom" + std::to_string(j));
-      // released in the reference posture, the servos holding it
-      data_->qpos[legs_[i].qpos[j]] = robot_.legs[i].q_reference[j];
-      data_->ctrl[legs_[i].actuator[j]] = robot_.legs[i].q_reference[j];
+      // released in the planned posture, the servos holding it
+      data_->qpos[legs_[i].qpos[j]] = release_.q[i][j];
+      data_->ctrl[legs_[i].actuator[j]] = release_.q[i][j];
     }
     legs_[i].foot_site = Id(model_, mjOBJ_SITE, leg + "_foot");
     legs_[i].touch_adr = SensorAdr((leg + "_touch").c_str());

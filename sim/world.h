@@ -49,6 +49,7 @@ class World {
   const RobotModel& robot() const { return robot_; }
   const TerrainMap& terrain() const { return terrain_; }
   const HfieldLayout& hfield() const { return hfield_; }
+  const Release& release() const { return release_; }
   const std::string& mjcf() const { return mjcf_; }
 
   const LegIndices& leg(int i) const { return legs_[i]; }
@@ -63,6 +64,7 @@ class World {
   RobotModel robot_;
   TerrainMap terrain_;
   HfieldLayout hfield_;
+  Release release_;
   std::string mjcf_;
   mjModel* model_ = nullptr;
   mjData* data_ = nullptr;

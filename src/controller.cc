@@ -6,12 +6,30 @@
 #include "terrapod/posture/posture_distance.h"
 
 namespace terrapod {
+namespace {
+
+LegPhase PhaseOf(const LegTerrainState& leg) {
+  switch (leg.mode) {
+    case LegTerrainMode::kDescend:
+      return leg.searching ? LegPhase::kSearch : LegPhase::kDescend;
+    case LegTerrainMode::kSearch:
+    case LegTerrainMode::kFailed:
+      return LegPhase::kSearch;
+    default:
+      return LegPhase::kSupport;
+  }
+}
+
+}  // namespace
 
 Controller::Controller(const RobotModel& robot, const ControllerConfig& config)
-    : robot_(robot), config_(config), balances_(robot, config.posture) {
-  if (config.levels.terrain || config.levels.movement || config.levels.drive) {
+    : robot_(robot),
+      config_(config),
+      balances_(robot, config.posture),
+      terrain_(robot, config.terrain) {
+  if (config.levels.movement || config.levels.drive) {
     throw std::invalid_argument(
-        "only the posture level is implemented so far: switch terrain, movement and drive off");
+        "the movement and drive levels are not built yet: switch them off");
   }
   Reset();
 }
@@ -42,6 +60,13 @@ JointTargets Controller::Step(const SensorFrame& frame, const DriveCommand& /*co
   if (!(dt > 0.0) || !std::isfinite(dt)) dt = 0.0;  // a bad clock moves nothing
   state_.time += dt;
 
+  if (config_.levels.terrain && dt > 0.0) {
+    LegMask all{};
+    for (int i = 0; i < robot_.leg_count; ++i) all[i] = true;
+    state_.posture_bias =
+        terrain_.Step(frame, all, dt, state_.command, state_.supporting, state_.terrain);
+    for (int i = 0; i < robot_.leg_count; ++i) state_.phase[i] = PhaseOf(state_.terrain.legs[i]);
+  }
   if (config_.levels.posture && dt > 0.0) {
     state_.last_balance =
         balances_.Step(state_.command, state_.posture_bias, state_.supporting, dt);

@@ -4,7 +4,7 @@
 //   SensorFrame + DriveCommand
 //     drive      task level: whiskers, cliffs, stuck -> speed and turn          (later issue)
 //     movement   task level: token ring, stepping legs, strokes (eqs. 8-10)      (later issue)
-//     terrain    environment level: leg and body positioning mechanisms         (later issue)
+//     terrain    environment level: leg and body positioning mechanisms         (terrain/)
 //     posture    proprioceptive level: the balances (eqs. 4-7, 11-13)
 //   -> JointTargets
 //
@@ -19,47 +19,12 @@
 #include "terrapod/model/leg_kinematics.h"
 #include "terrapod/model/robot_model.h"
 #include "terrapod/posture/balances.h"
+#include "terrapod/robot_interface.h"
+#include "terrapod/terrain/terrain_config.h"
+#include "terrapod/terrain/terrain_level.h"
+#include "terrapod/terrain/terrain_state.h"
 
 namespace terrapod {
-
-// What the robot senses in one tick. Joint angles are always there; the rest as the robot has.
-struct SensorFrame {
-  int leg_count = 0;
-  std::array<JointAngles, kMaxLegs> q{};     // measured joint angles, rad
-  std::array<JointAngles, kMaxLegs> load{};  // measured joint loads (actuator torque), N m
-  // Whether each load reading is valid now (on Genghis II only while the joint is still).
-  std::array<std::array<bool, kMaxJointsPerLeg>, kMaxLegs> load_valid{};
-  bool has_foot_contacts = false;
-  std::array<bool, kMaxLegs> foot_contact{};  // foot switches, where the robot has them
-  // Inclinometer, rad: body attitude as yaw-pitch-roll (Rz Ry Rx), so pitch is the turn about
-  // the body's y axis (positive: nose down) and roll about x (positive: left side up).
-  bool has_pitch = false;
-  bool has_roll = false;
-  double pitch = 0.0;
-  double roll = 0.0;
-  // Contact sensors along the lower body (front, middle and rear thirds) and on its front face.
-  bool has_body_contacts = false;
-  std::array<bool, 3> belly_contact{};
-  bool bumper_contact = false;
-  // Whiskers at the front corners: left, right.
-  bool has_whiskers = false;
-  std::array<bool, 2> whisker{};
-  // Infrared range sensors, m; +infinity when nothing is in reach.
-  int range_count = 0;
-  std::array<double, 4> range{};
-};
-
-// The driving command: speed and turn in [-1, 1]; turn > 0 turns left.
-struct DriveCommand {
-  double speed = 0.0;
-  double turn = 0.0;
-};
-
-// The joint position targets for the servos.
-struct JointTargets {
-  int leg_count = 0;
-  std::array<JointAngles, kMaxLegs> q{};
-};
 
 // Which levels run. A level works with every level above it switched off.
 struct Levels {
@@ -72,6 +37,7 @@ struct Levels {
 struct ControllerConfig {
   Levels levels;
   BalanceConfig posture;
+  TerrainConfig terrain;
 };
 
 // What a leg is doing, as the paper's gait diagrams show it.
@@ -90,6 +56,7 @@ struct ControllerState {
   std::array<int, kMaxLegs> steps{};       // steps taken per leg
   int direction_inversions = 0;
   BalanceTick last_balance;            // what the balances did in the last tick
+  TerrainState terrain;                // the terrain level's memory
   double distance_to_reference = 0.0;  // D (eq. 1) of the commanded posture, m^2
 };
 
@@ -116,6 +83,7 @@ class Controller {
   RobotModel robot_;
   ControllerConfig config_;
   Balances balances_;
+  TerrainLevel terrain_;
   ControllerState state_;
 };
 

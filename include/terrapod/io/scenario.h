@@ -72,12 +72,12 @@ struct Goal {
 
 // Physics settings: defaults keep the robots stable; a scenario may override each.
 struct PhysicsSettings {
-  double timestep = 0.001;           // s, one MuJoCo step
+  double timestep = 0.002;           // s, one MuJoCo step
   double control_period = 0.01;      // s, one controller tick (a multiple of timestep)
   double friction = 1.0;             // sliding friction coefficient of the feet on the ground
   double contact_timeconst = 0.005;  // s, MuJoCo solref time constant (contact softness)
   double contact_dampratio = 1.0;    // MuJoCo solref damping ratio
-  double terrain_resolution = 0.01;  // m, grid step of the terrain height field
+  double terrain_resolution = 0.02;  // m, grid step of the terrain height field
 };
 
 struct Scenario {

@@ -1,0 +1,26 @@
+// Ground accommodation (the paper's first leg positioning mechanism): a leg whose sensed load is
+// null or too low is lowered; the z balance keeps the body height, and the "rivalry" between
+// leg and body movements settles with every foot on the ground.
+//
+// Reads:  the leg's support reading.
+// Writes: the leg's mode (support or descend) and, while it descends, its commanded foot.
+//
+// Where loads are read from motor current (valid only while the joint is still), a leg lowered
+// by one step has no valid reading until it stops, so it descends in small steps with pauses,
+// as on Genghis II; with foot switches or continuously read loads it descends smoothly.
+#pragma once
+
+#include "terrapod/model/leg_kinematics.h"
+#include "terrapod/posture/posture_distance.h"
+#include "terrapod/terrain/terrain_config.h"
+#include "terrapod/terrain/terrain_state.h"
+
+namespace terrapod {
+
+// One tick for one leg. Returns true if the leg is at its lowest position and still without
+// support (the cue for the foothold search).
+bool AccommodateLeg(const LegModel& leg, const JointAngleLevers& levers,
+                    const TerrainConfig& config, double dt, LegTerrainState& state, JointAngles& q,
+                    Vec3& p_BF) noexcept;
+
+}  // namespace terrapod

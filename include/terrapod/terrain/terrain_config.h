@@ -1,0 +1,45 @@
+// Settings of the environment-driven level (terrain adaptation): each mechanism can be
+// switched off, and its few parameters set.
+#pragma once
+
+namespace terrapod {
+
+enum class SlopeMode {
+  kParallel,  // keep the body parallel to the ground (better mobility, the paper's preference)
+  kLevel,     // keep the body horizontal
+};
+
+struct TerrainConfig {
+  bool ground_accommodation = true;
+  bool foothold_search = true;
+  bool slope_adaptation = true;
+  bool obstacle_avoidance = true;
+  bool extreme_situations = true;
+
+  // Ground accommodation: a foot carrying less than this fraction of its share of the weight
+  // is not supporting; an unsupported foot is lowered at descent_speed (m/s) while the
+  // reading says so (on Genghis II, only between pauses that let the load be read).
+  double support_fraction = 0.3;
+  double descent_speed = 0.05;
+  // Foothold search: exploratory positions around where the foot hung, each `search_step`
+  // farther (m), up to `search_positions` of them; the foot is lifted by `search_lift` (m) to
+  // move between them, at `search_speed` (m/s).
+  double search_step = 0.02;
+  int search_positions = 6;
+  double search_lift = 0.02;
+  double search_speed = 0.05;
+  // Slope adaptation: how fast the body shift follows the inclinometer (1/s), and the mode.
+  double slope_rate = 1.0;
+  SlopeMode slope_mode = SlopeMode::kParallel;
+  // Obstacle avoidance: how high a body contact raises the body (m), how much it tilts it up on
+  // the side of the contact (rad), and for how long after the last contact (s).
+  double obstacle_raise = 0.02;
+  double obstacle_tilt = 0.08;
+  double obstacle_hold = 2.0;
+  // Extreme situations: how far the body may descend for a leg that finds no ground (m), and
+  // the rate of that bias (m/s).
+  double extreme_descent = 0.03;
+  double extreme_rate = 0.02;
+};
+
+}  // namespace terrapod

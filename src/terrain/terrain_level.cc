@@ -1,0 +1,61 @@
+#include "terrapod/terrain/terrain_level.h"
+
+#include "terrapod/robot_interface.h"
+#include "terrapod/terrain/extreme_situations.h"
+#include "terrapod/terrain/foothold_search.h"
+#include "terrapod/terrain/ground_accommodation.h"
+#include "terrapod/terrain/obstacle_avoidance.h"
+#include "terrapod/terrain/slope_adaptation.h"
+
+namespace terrapod {
+
+TerrainLevel::TerrainLevel(const RobotModel& robot, const TerrainConfig& config)
+    : robot_(robot), config_(config) {
+  for (int i = 0; i < robot.leg_count; ++i) levers_[i] = LeversAtReference(robot.legs[i]);
+  support_threshold_ = config.support_fraction * robot.TotalMass() * 9.81 / robot.leg_count;
+}
+
+Vec6 TerrainLevel::Step(const SensorFrame& frame, const LegMask& legs, double dt,
+                        PostureCommand& command, LegMask& supporting,
+                        TerrainState& state) const noexcept {
+  const RobotModel& robot = robot_;
+  for (int i = 0; i < robot.leg_count; ++i) {
+    if (!legs[i]) continue;
+    const LegModel& leg = robot.legs[i];
+    LegTerrainState& s = state.legs[i];
+    s.support = ReadSupport(leg, frame.q[i], frame.load[i], frame.load_valid[i],
+                            frame.has_foot_contacts, frame.foot_contact[i], support_threshold_)
+                    .support;
+    JointAngles& q = command.q[i];
+    Vec3& p = command.feet.p_BF[i];
+    if (s.support == Support::kLoaded) s.searching = false;  // ground found, wherever it was
+    switch (s.mode) {
+      case LegTerrainMode::kSearch:
+        MoveToSearchPosition(leg, levers_[i], config_, dt, s, q, p);
+        break;
+      case LegTerrainMode::kFailed:
+        break;  // held where the search ended; the levels above decide what to do
+      default:
+        if (!config_.ground_accommodation) break;
+        if (AccommodateLeg(leg, levers_[i], config_, dt, s, q, p) && config_.foothold_search) {
+          if (s.searching) {
+            NextSearchPosition(leg, config_, s);
+          } else {
+            BeginSearch(leg, config_, s, p);
+          }
+        }
+    }
+    supporting[i] = s.mode == LegTerrainMode::kSupport;
+  }
+
+  if (config_.slope_adaptation) {
+    state.slope_bias = SlopeBias(frame, command.feet, config_, state.slope_bias, dt);
+  }
+  if (config_.obstacle_avoidance) UpdateObstacleBias(frame, config_, dt, state);
+  if (config_.extreme_situations) UpdateExtremeBias(robot.leg_count, config_, dt, state);
+  Vec6 bias = state.slope_bias + state.obstacle_bias;
+  bias[kZ] += state.extreme_bias;
+  return bias;
+}
+
+}  // namespace terrapod

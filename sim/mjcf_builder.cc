@@ -207,8 +207,7 @@ std::string BuildMjcf(const RobotModel& robot, const Scenario& scenario, const T
   WriteTerrain(x, terrain, hf, scenario, robot);
 
   const Vec3 h = robot.body.size / 2;
-  x << "    <body name=\"torso\" pos=\""
-    << Vec(scenario.start_x, scenario.start_y, release.body_z)
+  x << "    <body name=\"torso\" pos=\"" << Vec(scenario.start_x, scenario.start_y, release.body_z)
     << "\" quat=\"" << YawQuat(scenario.start_yaw) << "\">\n";
   x << "      <freejoint name=\"root\"/>\n";
   x << "      <inertial pos=\"0 0 0\" mass=\"" << Num(robot.body.inertial.mass)

@@ -19,7 +19,11 @@ nlohmann::json OrNull(const std::optional<double>& v) {
 nlohmann::json ToJson(const RunResult& r) {
   const RunMetrics& m = r.metrics;
   nlohmann::json steps = nlohmann::json::array();
-  for (int i = 0; i < m.leg_count; ++i) steps.push_back(m.steps[i]);
+  nlohmann::json failures = nlohmann::json::array();
+  for (int i = 0; i < m.leg_count; ++i) {
+    steps.push_back(m.steps[i]);
+    failures.push_back(m.foothold_failures[i]);
+  }
   // a margin of -infinity (no foot down) is not JSON: say null
   const std::optional<double> margin =
       m.min_stability_margin && std::isfinite(*m.min_stability_margin) ? m.min_stability_margin
@@ -39,9 +43,11 @@ nlohmann::json ToJson(const RunResult& r) {
       {"yaw_change_deg", m.yaw_change * 180.0 / M_PI},
       {"mean_yaw_rate_deg_s", m.mean_yaw_rate * 180.0 / M_PI},
       {"steps", steps},
+      {"foothold_failures", failures},
       {"rule1_violations", m.rule1_violations},
       {"min_stability_margin", OrNull(margin)},
       {"all_feet_contact_time", OrNull(m.all_feet_contact_time)},
+      {"settled_time", OrNull(m.settled_time)},
       {"joint_limit_hits", m.joint_limit_hits},
       {"direction_inversions", m.direction_inversions},
       {"perf",

@@ -124,16 +124,22 @@ void MetricsRecorder::Record(const World& world, const ControllerState& state, d
   if (feet_down == robot.leg_count && !metrics_.all_feet_contact_time) {
     metrics_.all_feet_contact_time = t;
   }
-  // Rule 1 and the margin are measured from the first moment every foot was down: the release
-  // drop is not part of them
-  for (int i = 0; metrics_.all_feet_contact_time && i < robot.leg_count; ++i) {
+  if (feet_down == robot.leg_count) {
+    if (all_down_since_ < 0) all_down_since_ = t;
+    if (!metrics_.settled_time && t - all_down_since_ >= kSettleTime) metrics_.settled_time = t;
+  } else {
+    all_down_since_ = -1.0;
+  }
+  // Rule 1 and the margin are measured once the robot has settled: the release is not part
+  // of them
+  for (int i = 0; metrics_.settled_time && i < robot.leg_count; ++i) {
     const int next = robot.neighbour_ring[(i + 1) % robot.leg_count];
     if (!on[robot.neighbour_ring[i]] && !on[next]) {
       ++metrics_.rule1_violations;
       break;
     }
   }
-  if (metrics_.all_feet_contact_time) {
+  if (metrics_.settled_time) {
     const mjtNum* com = d->subtree_com + 3 * world.torso_body();
     const double margin = StabilityMargin(support, Vec2(com[0], com[1]));
     if (!metrics_.min_stability_margin || margin < *metrics_.min_stability_margin) {
@@ -196,6 +202,9 @@ void MetricsRecorder::Record(const World& world, const ControllerState& state, d
     metrics_.stuck = true;
   }
   metrics_.steps = state.steps;
+  for (int i = 0; i < robot.leg_count; ++i) {
+    metrics_.foothold_failures[i] = state.terrain.legs[i].foothold_failures;
+  }
   metrics_.direction_inversions = state.direction_inversions;
 }
 

@@ -25,10 +25,13 @@ struct RunMetrics {
   double yaw_change = 0.0;  // rad, unwrapped
   double mean_yaw_rate = 0.0;
   std::array<int, kMaxLegs> steps{};
+  std::array<int, kMaxLegs> foothold_failures{};  // foothold searches that found no ground
   int leg_count = 0;
   int rule1_violations = 0;
   std::optional<double> min_stability_margin;
   std::optional<double> all_feet_contact_time;
+  // when the robot had settled after its release: every foot down for kSettleTime together
+  std::optional<double> settled_time;
   int joint_limit_hits = 0;
   int direction_inversions = 0;
 };
@@ -61,7 +64,8 @@ class MetricsRecorder {
   Eigen::Vector2d start_ = Eigen::Vector2d::Zero();
   Eigen::Vector2d last_ = Eigen::Vector2d::Zero();
   double last_yaw_ = 0.0;
-  double resting_since_ = -1.0;  // when the body came to rest on the ground, or -1
+  double resting_since_ = -1.0;   // when the body came to rest on the ground, or -1
+  double all_down_since_ = -1.0;  // since when every foot is down, or -1
   double best_progress_ = -1e9;
   double progress_time_ = 0.0;  // last time the progress toward the goal improved
 };
@@ -71,5 +75,7 @@ inline constexpr double kStuckTime = 20.0;  // s
 // Fallen: roll or pitch beyond this, or resting on the ground with too few feet this long.
 inline constexpr double kFallAngle = 60.0 * M_PI / 180.0;
 inline constexpr double kRestingFallTime = 2.0;  // s
+// Settled after the release: every foot on the ground together for this long.
+inline constexpr double kSettleTime = 1.0;  // s
 
 }  // namespace terrapod::sim

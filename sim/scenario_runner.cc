@@ -42,6 +42,7 @@ DriveCommand CommandAt(const Scenario& scenario, double t) {
 ControllerConfig ConfigFor(const Scenario& scenario) {
   ControllerConfig config;
   config.levels = scenario.levels;
+  config.terrain = scenario.terrain_level;
   return config;
 }
 

@@ -327,13 +327,38 @@ PhysicsSettings ReadPhysics(const YamlReader& map) {
   return p;
 }
 
+// which terrain mechanisms run, and the slope mode
+TerrainConfig ReadTerrainLevel(const YamlReader& map) {
+  map.ExpectKeys({"ground_accommodation", "foothold_search", "slope_adaptation", "slope_mode",
+                  "obstacle_avoidance", "extreme_situations"});
+  TerrainConfig config;
+  auto flag = [&](std::string_view key, bool& value) {
+    if (auto v = map.OptionalBool(key)) value = *v;
+  };
+  flag("ground_accommodation", config.ground_accommodation);
+  flag("foothold_search", config.foothold_search);
+  flag("slope_adaptation", config.slope_adaptation);
+  flag("obstacle_avoidance", config.obstacle_avoidance);
+  flag("extreme_situations", config.extreme_situations);
+  if (auto mode = map.OptionalString("slope_mode")) {
+    if (*mode == "parallel") {
+      config.slope_mode = SlopeMode::kParallel;
+    } else if (*mode == "level") {
+      config.slope_mode = SlopeMode::kLevel;
+    } else {
+      map["slope_mode"].Fail("parallel or level");
+    }
+  }
+  return config;
+}
+
 }  // namespace
 
 Scenario ParseScenarioYaml(const std::string& text, const std::string& file_name,
                            const std::string& base_dir) {
   const YamlReader root = YamlReader::Parse(text, file_name);
   root.ExpectKeys({"name", "robot", "duration", "seed", "start", "levels", "terrain", "commands",
-                   "faults", "goal", "physics"});
+                   "faults", "goal", "physics", "terrain_level"});
   Scenario scenario;
   scenario.file = file_name;
   const YamlReader name = root["name"];
@@ -359,6 +384,9 @@ Scenario ParseScenarioYaml(const std::string& text, const std::string& file_name
   if (root["faults"].present()) scenario.faults = ReadFaults(root["faults"]);
   scenario.goal = ReadGoal(root["goal"]);
   if (root["physics"].present()) scenario.physics = ReadPhysics(root["physics"]);
+  if (root["terrain_level"].present()) {
+    scenario.terrain_level = ReadTerrainLevel(root["terrain_level"]);
+  }
   return scenario;
 }
 

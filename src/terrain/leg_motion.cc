@@ -1,5 +1,8 @@
 #include "terrapod/terrain/leg_motion.h"
 
+#include <algorithm>
+#include <cmath>
+
 namespace terrapod {
 
 Vec3 MoveFoot(const LegModel& leg, const JointAngleLevers& levers, const Vec3& delta,
@@ -10,8 +13,16 @@ Vec3 MoveFoot(const LegModel& leg, const JointAngleLevers& levers, const Vec3& d
     q = ik.q;  // the nearest reachable point when the target is not
     p_BF = ik.p_BF;
   } else {
-    q[0] += levers.sign_alpha * delta.x() / levers.l_alpha;
-    q[1] += levers.sign_beta * delta.z() / levers.l_beta;
+    // through the yaw and pitch joints, with the leg's current lever arms (eq. 11 with the
+    // lever of the moment), a joint turning at most kMaxTurn per call
+    const Mat3 J = FootJacobian(leg, q);
+    constexpr double kMaxTurn = 0.05;  // rad
+    auto turn = [&](double d, double lever, double fallback) {
+      const double l = std::abs(lever) > 0.2 * std::abs(fallback) ? lever : fallback;
+      return std::clamp(d / l, -kMaxTurn, kMaxTurn);
+    };
+    q[0] += turn(delta.x(), J(0, 0), levers.sign_alpha * levers.l_alpha);
+    q[1] += turn(delta.z(), J(2, 1), levers.sign_beta * levers.l_beta);
     ClampToJointLimits(leg, q);
     p_BF = ForwardKinematics(leg, q);
   }

@@ -23,8 +23,12 @@ Vec6 TerrainLevel::Step(const SensorFrame& frame, const LegMask& legs, double dt
     if (!legs[i]) continue;
     const LegModel& leg = robot.legs[i];
     LegTerrainState& s = state.legs[i];
+    // hysteresis: a supporting foot must lose half its threshold before it is lowered again,
+    // so the legs' rivalry settles instead of rocking the body
+    const double threshold =
+        s.mode == LegTerrainMode::kSupport ? 0.5 * support_threshold_ : support_threshold_;
     s.support = ReadSupport(leg, frame.q[i], frame.load[i], frame.load_valid[i],
-                            frame.has_foot_contacts, frame.foot_contact[i], support_threshold_)
+                            frame.has_foot_contacts, frame.foot_contact[i], threshold)
                     .support;
     JointAngles& q = command.q[i];
     Vec3& p = command.feet.p_BF[i];

@@ -93,6 +93,7 @@ struct Scenario {
   Faults faults;
   Goal goal;
   PhysicsSettings physics;
+  TerrainConfig terrain_level;  // which terrain mechanisms run (when the terrain level does)
 };
 
 const char* ToString(TerrainFeature::Type type);

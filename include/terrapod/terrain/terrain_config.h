@@ -25,7 +25,7 @@ struct TerrainConfig {
   // farther (m), up to `search_positions` of them; the foot is lifted by `search_lift` (m) to
   // move between them, at `search_speed` (m/s).
   double search_step = 0.02;
-  int search_positions = 6;
+  int search_positions = 8;
   double search_lift = 0.02;
   double search_speed = 0.05;
   // Slope adaptation: how fast the body shift follows the inclinometer (1/s), and the mode.

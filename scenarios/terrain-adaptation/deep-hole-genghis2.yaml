@@ -1,0 +1,9 @@
+# One leg (leg 1) over a hole too deep to reach: the foothold search must find ground beside
+# it, or report failure, and the robot must stay up.
+name: deep-hole-genghis2
+robot: genghis2
+duration: 20
+levels: {posture: true, terrain: true, movement: false, drive: false}
+terrain:
+  - {type: hole, center: [0.15, 0.15], size: [0.10, 0.10], depth: 0.5}
+goal: none

@@ -1,0 +1,89 @@
+// The paper's terrain-level experiments (movement and drive off), as real MuJoCo runs of the
+// scenarios in scenarios/terrain-adaptation/ (ctest label "scenario").
+#include <gtest/gtest.h>
+
+#include "sim/run_metrics.h"
+#include "sim/scenario_runner.h"
+#include "terrapod/io/scenario_file.h"
+
+namespace terrapod::sim {
+namespace {
+
+struct Outcome {
+  RunResult result;
+  int feet_down_at_end = 0;
+  double clearance_at_end = 0.0;  // underside of the body above the ground below it, m
+  bool leg1_searched = false;
+};
+
+Outcome RunExperiment(const std::string& name) {
+  const Scenario scenario = LoadScenarioFile(std::string(TERRAPOD_SOURCE_DIR) +
+                                             "/scenarios/terrain-adaptation/" + name + ".yaml");
+  Outcome o;
+  o.result = RunScenario(scenario, [&](const TickView& tick) {
+    o.feet_down_at_end = 0;
+    for (bool on : FeetOnGround(tick.world)) o.feet_down_at_end += on;
+    const mjtNum* p = tick.world.data()->xpos + 3 * tick.world.torso_body();
+    o.clearance_at_end =
+        p[2] - tick.world.robot().body.size.z() / 2 - tick.world.terrain().Height(p[0], p[1]);
+    o.leg1_searched |= tick.state.phase[0] == LegPhase::kSearch;
+  });
+  ::testing::Test::RecordProperty("settled_time", o.result.metrics.settled_time
+                                     ? std::to_string(*o.result.metrics.settled_time)
+                                     : "never");
+  return o;
+}
+
+void ExpectSettledOnAllFeet(const Outcome& o, double within) {
+  const RunMetrics& m = o.result.metrics;
+  EXPECT_FALSE(m.fell);
+  ASSERT_TRUE(m.settled_time.has_value()) << "never had every foot down for 1 s";
+  EXPECT_LT(*m.settled_time, within);
+  EXPECT_EQ(o.feet_down_at_end, m.leg_count);
+  EXPECT_GT(o.clearance_at_end, 0.02);  // up on its legs
+  ASSERT_TRUE(m.min_stability_margin.has_value());
+  EXPECT_GT(*m.min_stability_margin, 0.05);
+}
+
+class TerrainAdaptation : public ::testing::TestWithParam<std::string> {};
+
+// Released on uneven ground (+-3 cm), every foot on the ground within a few seconds.
+TEST_P(TerrainAdaptation, ReleasedOnUnevenGroundSettlesOnAllFeet) {
+  ExpectSettledOnAllFeet(RunExperiment("uneven-" + GetParam()), 5.0);
+}
+
+// One leg on a 13 cm step, the others on flat ground: all feet in contact, body stable.
+TEST_P(TerrainAdaptation, OneLegOnAThirteenCentimetreStepSettlesOnAllFeet) {
+  ExpectSettledOnAllFeet(RunExperiment("step-under-leg-" + GetParam()), 15.0);
+}
+
+// One leg over a hole too deep to reach: the leg searches, and the robot stays up.
+TEST_P(TerrainAdaptation, OverAHoleTooDeepTheLegSearchesAndTheRobotStaysUp) {
+  const Outcome o = RunExperiment("deep-hole-" + GetParam());
+  EXPECT_FALSE(o.result.metrics.fell);
+  EXPECT_TRUE(o.leg1_searched);
+  EXPECT_GT(o.clearance_at_end, 0.02);
+}
+
+INSTANTIATE_TEST_SUITE_P(Robots, TerrainAdaptation, ::testing::Values("genghis2", "hexapod3"));
+
+// One leg over a 13 cm deep hole (hexapod3; genghis2 does not manage it yet, see issue 4).
+TEST(TerrainAdaptationHexapod3, OneLegOverAThirteenCentimetreHoleSettlesOnAllFeet) {
+  ExpectSettledOnAllFeet(RunExperiment("hole-under-leg-hexapod3"), 15.0);
+}
+
+// On a 15 degree slope, slope adaptation raises the least stability margin (hexapod3; on
+// genghis2 the lateral edge limits the margin either way, see issue 4).
+TEST(TerrainAdaptationHexapod3, SlopeAdaptationRaisesTheStabilityMarginOnAFifteenDegreeSlope) {
+  const Outcome on = RunExperiment("slope15-on-hexapod3");
+  const Outcome off = RunExperiment("slope15-off-hexapod3");
+  ASSERT_TRUE(on.result.metrics.min_stability_margin && off.result.metrics.min_stability_margin);
+  RecordProperty("margin_on", std::to_string(*on.result.metrics.min_stability_margin));
+  RecordProperty("margin_off", std::to_string(*off.result.metrics.min_stability_margin));
+  EXPECT_FALSE(on.result.metrics.fell);
+  EXPECT_GT(*on.result.metrics.min_stability_margin,
+            *off.result.metrics.min_stability_margin + 0.005);
+}
+
+}  // namespace
+}  // namespace terrapod::sim

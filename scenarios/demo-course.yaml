@@ -1,12 +1,13 @@
 # The default course of `terrapod run`: Genghis II released over mixed difficult terrain (a
-# rough patch under its feet, a step, a box and a ditch ahead). Until the terrain, movement and
-# drive levels exist, only posture control runs: the robot lands and holds its posture.
+# rough patch under its feet, a step, a box and a ditch ahead). Until the movement and drive
+# levels exist, posture control and terrain adaptation run: the robot lands, fits its feet to
+# the ground and holds its posture.
 name: demo-course
 robot: genghis2
 duration: 10
 seed: 7
 start: {x: 0, y: 0, yaw_deg: 0}
-levels: {posture: true, terrain: false, movement: false, drive: false}
+levels: {posture: true, terrain: true, movement: false, drive: false}
 terrain:
   - {type: rough, x: [-0.4, 0.5], y: [-0.5, 0.5], amplitude: 0.01, cell: 0.05}
   - {type: step, x: 0.8, height: 0.06}

@@ -38,7 +38,13 @@ Vec6 TerrainLevel::Step(const SensorFrame& frame, const LegMask& legs, double dt
         MoveToSearchPosition(leg, levers_[i], config_, dt, s, q, p);
         break;
       case LegTerrainMode::kFailed:
-        break;  // held where the search ended; the levels above decide what to do
+        // the search is over, but the leg keeps reaching down: the body's descent may bring the
+        // ground within its reach
+        if (config_.ground_accommodation && s.support != Support::kUnknown) {
+          AccommodateLeg(leg, levers_[i], config_, dt, s, q, p);
+          if (s.mode != LegTerrainMode::kSupport) s.mode = LegTerrainMode::kFailed;
+        }
+        break;
       default:
         if (!config_.ground_accommodation) break;
         if (AccommodateLeg(leg, levers_[i], config_, dt, s, q, p) && config_.foothold_search) {
@@ -56,10 +62,8 @@ Vec6 TerrainLevel::Step(const SensorFrame& frame, const LegMask& legs, double dt
     state.slope_bias = SlopeBias(frame, command.feet, config_, state.slope_bias, dt);
   }
   if (config_.obstacle_avoidance) UpdateObstacleBias(frame, config_, dt, state);
-  if (config_.extreme_situations) UpdateExtremeBias(robot.leg_count, config_, dt, state);
-  Vec6 bias = state.slope_bias + state.obstacle_bias;
-  bias[kZ] += state.extreme_bias;
-  return bias;
+  if (config_.extreme_situations) UpdateExtremeBias(robot, config_, dt, state);
+  return state.slope_bias + state.obstacle_bias + state.extreme_bias;
 }
 
 }  // namespace terrapod

@@ -3,17 +3,19 @@
 // support makes the body descend. (A leg at its highest while skipping an obstacle makes it
 // rise: that part comes with leg collision avoidance, in the movement issue.)
 //
-// Reads:  the legs' terrain modes.
-// Writes: the extreme bias on z, ramped at extreme_rate toward -extreme_descent while some leg
-//         searches or failed to find ground, and back to zero otherwise.
+// Reads:  the legs' terrain modes and where they are mounted.
+// Writes: the extreme bias, ramped at extreme_rate (m/s, and the same in rad/s for the tilt)
+//         toward a descent of extreme_descent and a tilt of extreme_tilt down toward the legs
+//         that search or failed to find ground, and back to zero when none does.
 #pragma once
 
+#include "terrapod/model/robot_model.h"
 #include "terrapod/terrain/terrain_config.h"
 #include "terrapod/terrain/terrain_state.h"
 
 namespace terrapod {
 
-void UpdateExtremeBias(int leg_count, const TerrainConfig& config, double dt,
+void UpdateExtremeBias(const RobotModel& robot, const TerrainConfig& config, double dt,
                        TerrainState& state) noexcept;
 
 }  // namespace terrapod

@@ -36,9 +36,10 @@ struct TerrainConfig {
   double obstacle_raise = 0.02;
   double obstacle_tilt = 0.08;
   double obstacle_hold = 2.0;
-  // Extreme situations: how far the body may descend for a leg that finds no ground (m), and
-  // the rate of that bias (m/s).
+  // Extreme situations: how far the body may descend (m) and lean toward (rad) legs that find
+  // no ground, and the rate of that bias (m/s, rad/s).
   double extreme_descent = 0.03;
+  double extreme_tilt = 0.0;  // off by default: on Genghis II it rocks the body off its feet
   double extreme_rate = 0.02;
 };
 

@@ -31,7 +31,7 @@ struct TerrainState {
   std::array<LegTerrainState, kMaxLegs> legs{};
   Vec6 slope_bias = Vec6::Zero();
   Vec6 obstacle_bias = Vec6::Zero();
-  double extreme_bias = 0.0;        // m on z (negative: the body descends)
+  Vec6 extreme_bias = Vec6::Zero();
   double since_body_contact = 1e9;  // s since a body contact sensor last fired
 };
 

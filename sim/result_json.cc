@@ -19,10 +19,11 @@ nlohmann::json OrNull(const std::optional<double>& v) {
 nlohmann::json ToJson(const RunResult& r) {
   const RunMetrics& m = r.metrics;
   nlohmann::json steps = nlohmann::json::array();
-  nlohmann::json failures = nlohmann::json::array();
+  nlohmann::json failures = nlohmann::json::array(), skips = nlohmann::json::array();
   for (int i = 0; i < m.leg_count; ++i) {
     steps.push_back(m.steps[i]);
     failures.push_back(m.foothold_failures[i]);
+    skips.push_back(m.skips[i]);
   }
   // a margin of -infinity (no foot down) is not JSON: say null
   const std::optional<double> margin =
@@ -44,6 +45,7 @@ nlohmann::json ToJson(const RunResult& r) {
       {"mean_yaw_rate_deg_s", m.mean_yaw_rate * 180.0 / M_PI},
       {"steps", steps},
       {"foothold_failures", failures},
+      {"skips", skips},
       {"rule1_violations", m.rule1_violations},
       {"min_stability_margin", OrNull(margin)},
       {"all_feet_contact_time", OrNull(m.all_feet_contact_time)},

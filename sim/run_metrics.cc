@@ -204,6 +204,7 @@ void MetricsRecorder::Record(const World& world, const ControllerState& state, d
   metrics_.steps = state.steps;
   for (int i = 0; i < robot.leg_count; ++i) {
     metrics_.foothold_failures[i] = state.terrain.legs[i].foothold_failures;
+    metrics_.skips[i] = state.terrain.legs[i].skips;
   }
   metrics_.direction_inversions = state.direction_inversions;
 }

@@ -69,8 +69,18 @@ RunResult RunScenario(const Scenario& scenario, const TickObserver& observer) {
 
   const Clock::time_point wall_start = Clock::now();
   double t = 0.0;
+  std::size_t next_move = 0;
   for (long tick = 0; tick < ticks && !recorder.Finished(); ++tick) {
     const SensorFrame frame = sensors.Read(world, servos);
+    for (; next_move < scenario.leg_moves.size() && scenario.leg_moves[next_move].t <= t + 1e-12;
+         ++next_move) {
+      const LegMove& move = scenario.leg_moves[next_move];
+      if (move.leg >= robot.leg_count) {
+        throw InputError(scenario.file, "leg_moves", "legs this robot has",
+                         "leg " + std::to_string(move.leg + 1));
+      }
+      controller->RequestLegShift(move.leg, Vec3(move.dx, move.dy, 0.0));
+    }
     const Clock::time_point c0 = Clock::now();
     const JointTargets targets = controller->Step(frame, CommandAt(scenario, t), period);
     controller_us.push_back(Microseconds(Clock::now() - c0));

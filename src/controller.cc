@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "terrapod/posture/posture_distance.h"
+#include "terrapod/terrain/leg_collision_avoidance.h"
 
 namespace terrapod {
 namespace {
@@ -15,6 +16,8 @@ LegPhase PhaseOf(const LegTerrainState& leg) {
     case LegTerrainMode::kSearch:
     case LegTerrainMode::kFailed:
       return LegPhase::kSearch;
+    case LegTerrainMode::kShift:
+      return leg.skips > 0 && leg.skip_height > 0 ? LegPhase::kSkip : LegPhase::kTransfer;
     default:
       return LegPhase::kSupport;
   }
@@ -28,8 +31,7 @@ Controller::Controller(const RobotModel& robot, const ControllerConfig& config)
       balances_(robot, config.posture),
       terrain_(robot, config.terrain) {
   if (config.levels.movement || config.levels.drive) {
-    throw std::invalid_argument(
-        "the movement and drive levels are not built yet: switch them off");
+    throw std::invalid_argument("the movement and drive levels are not built yet: switch them off");
   }
   Reset();
 }
@@ -37,6 +39,14 @@ Controller::Controller(const RobotModel& robot, const ControllerConfig& config)
 void Controller::Reset() noexcept {
   state_ = ControllerState{};
   for (int i = 0; i < robot_.leg_count; ++i) state_.supporting[i] = true;
+}
+
+void Controller::RequestLegShift(int leg, const Vec3& delta) noexcept {
+  if (!config_.levels.terrain || !state_.initialized || leg < 0 || leg >= robot_.leg_count) return;
+  if (!delta.allFinite()) return;
+  LegTerrainState& s = state_.terrain.legs[leg];
+  if (s.mode != LegTerrainMode::kSupport) return;
+  BeginShift(config_.terrain, s, state_.command.feet.p_BF[leg], delta);
 }
 
 void Controller::Seed(const SensorFrame& frame) noexcept {

@@ -69,6 +69,12 @@ class Controller {
   // One control tick of dt seconds.
   JointTargets Step(const SensorFrame& frame, const DriveCommand& command, double dt) noexcept;
 
+  // A higher level (or an experiment) asks the terrain level to move one supported leg
+  // horizontally by `delta` (body frame, m); it skips obstacles on the way, then lets the foot
+  // down. Ignored unless the terrain level runs and the leg is supported. Not for the real-time
+  // loop's hot path, but it does not allocate either.
+  void RequestLegShift(int leg, const Vec3& delta) noexcept;
+
   // Forget everything: the next tick seeds the command from the sensors again.
   void Reset() noexcept;
 

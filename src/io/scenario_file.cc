@@ -327,16 +327,39 @@ PhysicsSettings ReadPhysics(const YamlReader& map) {
   return p;
 }
 
+// pushes on single legs, for the leg collision avoidance experiments
+std::vector<LegMove> ReadLegMoves(const YamlReader& list, int leg_count) {
+  std::vector<LegMove> moves;
+  for (const YamlReader& entry : list.AsList()) {
+    entry.ExpectKeys({"t", "leg", "dx", "dy"});
+    LegMove move;
+    move.t = entry.Double("t");
+    if (move.t < 0.0) entry["t"].Fail("a time >= 0 (s)");
+    if (!moves.empty() && move.t < moves.back().t) entry["t"].Fail("times in increasing order");
+    const int leg = entry.Int("leg");
+    if (leg < 1 || leg > leg_count) {
+      entry["leg"].Fail("a leg number from 1 to " + std::to_string(leg_count));
+    }
+    move.leg = leg - 1;
+    move.dx = entry.OptionalDouble("dx").value_or(0.0);
+    move.dy = entry.OptionalDouble("dy").value_or(0.0);
+    if (std::hypot(move.dx, move.dy) > 0.5) entry.Fail("a move of at most 0.5 m");
+    moves.push_back(move);
+  }
+  return moves;
+}
+
 // which terrain mechanisms run, and the slope mode
 TerrainConfig ReadTerrainLevel(const YamlReader& map) {
-  map.ExpectKeys({"ground_accommodation", "foothold_search", "slope_adaptation", "slope_mode",
-                  "obstacle_avoidance", "extreme_situations"});
+  map.ExpectKeys({"ground_accommodation", "foothold_search", "leg_collision_avoidance",
+                  "slope_adaptation", "slope_mode", "obstacle_avoidance", "extreme_situations"});
   TerrainConfig config;
   auto flag = [&](std::string_view key, bool& value) {
     if (auto v = map.OptionalBool(key)) value = *v;
   };
   flag("ground_accommodation", config.ground_accommodation);
   flag("foothold_search", config.foothold_search);
+  flag("leg_collision_avoidance", config.leg_collision_avoidance);
   flag("slope_adaptation", config.slope_adaptation);
   flag("obstacle_avoidance", config.obstacle_avoidance);
   flag("extreme_situations", config.extreme_situations);
@@ -358,7 +381,7 @@ Scenario ParseScenarioYaml(const std::string& text, const std::string& file_name
                            const std::string& base_dir) {
   const YamlReader root = YamlReader::Parse(text, file_name);
   root.ExpectKeys({"name", "robot", "duration", "seed", "start", "levels", "terrain", "commands",
-                   "faults", "goal", "physics", "terrain_level"});
+                   "faults", "goal", "physics", "terrain_level", "leg_moves"});
   Scenario scenario;
   scenario.file = file_name;
   const YamlReader name = root["name"];
@@ -386,6 +409,9 @@ Scenario ParseScenarioYaml(const std::string& text, const std::string& file_name
   if (root["physics"].present()) scenario.physics = ReadPhysics(root["physics"]);
   if (root["terrain_level"].present()) {
     scenario.terrain_level = ReadTerrainLevel(root["terrain_level"]);
+  }
+  if (root["leg_moves"].present()) {
+    scenario.leg_moves = ReadLegMoves(root["leg_moves"], kMaxLegs);
   }
   return scenario;
 }

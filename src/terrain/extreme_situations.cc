@@ -17,6 +17,11 @@ void UpdateExtremeBias(const RobotModel& robot, const TerrainConfig& config, dou
     ++reaching;
   }
   Vec6 target = Vec6::Zero();
+  bool climbing = false;  // a leg skipping an obstacle is as high as it goes
+  for (int i = 0; i < robot.leg_count; ++i) {
+    climbing |= state.legs[i].mode == LegTerrainMode::kShift && state.legs[i].at_highest;
+  }
+  if (climbing) target[kZ] = config.extreme_descent;
   if (reaching > 0) {
     target[kZ] = -config.extreme_descent;
     // positive pitch is nose down, positive roll left side up

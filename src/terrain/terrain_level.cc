@@ -4,6 +4,7 @@
 #include "terrapod/terrain/extreme_situations.h"
 #include "terrapod/terrain/foothold_search.h"
 #include "terrapod/terrain/ground_accommodation.h"
+#include "terrapod/terrain/leg_collision_avoidance.h"
 #include "terrapod/terrain/obstacle_avoidance.h"
 #include "terrapod/terrain/slope_adaptation.h"
 
@@ -36,6 +37,9 @@ Vec6 TerrainLevel::Step(const SensorFrame& frame, const LegMask& legs, double dt
     switch (s.mode) {
       case LegTerrainMode::kSearch:
         MoveToSearchPosition(leg, levers_[i], config_, dt, s, q, p);
+        break;
+      case LegTerrainMode::kShift:
+        ShiftLeg(leg, levers_[i], config_, dt, ForwardKinematics(leg, frame.q[i]), s, q, p);
         break;
       case LegTerrainMode::kFailed:
         // the search is over, but the leg keeps reaching down: the body's descent may bring the

@@ -14,6 +14,7 @@ struct Outcome {
   int feet_down_at_end = 0;
   double clearance_at_end = 0.0;  // underside of the body above the ground below it, m
   bool leg1_searched = false;
+  Eigen::Vector3d leg1_foot = Eigen::Vector3d::Zero();  // world frame, at the end
 };
 
 Outcome RunExperiment(const std::string& name) {
@@ -27,10 +28,12 @@ Outcome RunExperiment(const std::string& name) {
     o.clearance_at_end =
         p[2] - tick.world.robot().body.size.z() / 2 - tick.world.terrain().Height(p[0], p[1]);
     o.leg1_searched |= tick.state.phase[0] == LegPhase::kSearch;
+    const mjtNum* foot = tick.world.data()->site_xpos + 3 * tick.world.leg(0).foot_site;
+    o.leg1_foot = Eigen::Vector3d(foot[0], foot[1], foot[2]);
   });
-  ::testing::Test::RecordProperty("settled_time", o.result.metrics.settled_time
-                                     ? std::to_string(*o.result.metrics.settled_time)
-                                     : "never");
+  ::testing::Test::RecordProperty(
+      "settled_time",
+      o.result.metrics.settled_time ? std::to_string(*o.result.metrics.settled_time) : "never");
   return o;
 }
 
@@ -65,7 +68,29 @@ TEST_P(TerrainAdaptation, OverAHoleTooDeepTheLegSearchesAndTheRobotStaysUp) {
   EXPECT_GT(o.clearance_at_end, 0.02);
 }
 
+// A leg pushed horizontally into a 4 cm box skips over it: it backs off and lifts at least once,
+// and its foot ends beyond the box's near face, the robot still up.
+TEST_P(TerrainAdaptation, ALegPushedIntoABoxSkipsOverIt) {
+  const Outcome o = RunExperiment("box-push-" + GetParam());
+  const Scenario scenario =
+      LoadScenarioFile(std::string(TERRAPOD_SOURCE_DIR) +
+                       "/scenarios/terrain-adaptation/box-push-" + GetParam() + ".yaml");
+  const TerrainFeature& box = scenario.terrain.at(0);
+  EXPECT_FALSE(o.result.metrics.fell);
+  EXPECT_GE(o.result.metrics.skips[0], 1);
+  EXPECT_GT(o.leg1_foot.x(), box.center.x() - box.size.x() / 2);
+  EXPECT_GT(o.clearance_at_end, 0.02);
+}
+
 INSTANTIATE_TEST_SUITE_P(Robots, TerrainAdaptation, ::testing::Values("genghis2", "hexapod3"));
+
+// hexapod3's 3-joint leg goes past the box and puts its foot down on the far side.
+TEST(TerrainAdaptationHexapod3, APushedLegEndsOnTheFarSideOfTheBoxOnTheGround) {
+  const Outcome o = RunExperiment("box-push-hexapod3");
+  EXPECT_GT(o.leg1_foot.x(), 0.26 + 0.005);  // the box ends at x = 0.26
+  EXPECT_LT(o.leg1_foot.z(), 0.02);          // on the ground, not on the box
+  EXPECT_EQ(o.feet_down_at_end, o.result.metrics.leg_count);
+}
 
 // One leg over a 13 cm deep hole (hexapod3; genghis2 does not manage it yet, see issue 4).
 TEST(TerrainAdaptationHexapod3, OneLegOverAThirteenCentimetreHoleSettlesOnAllFeet) {

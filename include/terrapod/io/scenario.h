@@ -58,6 +58,15 @@ struct ScenarioCommand {
   double turn = 0.0;   // [-1, 1], > 0 turns left
 };
 
+// An experiment's push on one leg: at time t, move it horizontally by (dx, dy) in the body
+// frame, as a higher level would (the terrain level then skips whatever is in the way).
+struct LegMove {
+  double t = 0.0;   // s
+  int leg = 0;      // 0-based (1-based in the file, as in the paper)
+  double dx = 0.0;  // m
+  double dy = 0.0;  // m
+};
+
 struct Faults {
   double missed_contact_rate = 0.0;  // probability per tick that a contact is not detected
   double load_noise = 0.0;           // N m, standard deviation of the noise on joint loads
@@ -94,6 +103,7 @@ struct Scenario {
   Goal goal;
   PhysicsSettings physics;
   TerrainConfig terrain_level;  // which terrain mechanisms run (when the terrain level does)
+  std::vector<LegMove> leg_moves;  // sorted by t
 };
 
 const char* ToString(TerrainFeature::Type type);

@@ -12,6 +12,7 @@ enum class SlopeMode {
 struct TerrainConfig {
   bool ground_accommodation = true;
   bool foothold_search = true;
+  bool leg_collision_avoidance = true;
   bool slope_adaptation = true;
   bool obstacle_avoidance = true;
   bool extreme_situations = true;
@@ -28,6 +29,14 @@ struct TerrainConfig {
   int search_positions = 8;
   double search_lift = 0.02;
   double search_speed = 0.05;
+  // Leg collision avoidance: a foot lagging its command by collision_lag (m) along a horizontal
+  // move is blocked; it skips by backing off skip_back and lifting skip_lift (m). Horizontal
+  // moves go at shift_speed (m/s), with the foot lifted shift_lift (m) off the ground.
+  double collision_lag = 0.012;
+  double skip_back = 0.01;
+  double skip_lift = 0.02;
+  double shift_speed = 0.05;
+  double shift_lift = 0.01;
   // Slope adaptation: how fast the body shift follows the inclinometer (1/s), and the mode.
   double slope_rate = 1.0;
   SlopeMode slope_mode = SlopeMode::kParallel;

@@ -15,6 +15,7 @@ enum class LegTerrainMode {
   kDescend,  // unsupported: lowered by ground accommodation
   kSearch,   // at its lowest without support: moving to the next exploratory position
   kFailed,   // the foothold search found no ground: held, reported to the levels above
+  kShift,    // moving horizontally to a position a higher level asked for (collision avoidance)
 };
 
 struct LegTerrainState {
@@ -25,6 +26,14 @@ struct LegTerrainState {
   Vec3 search_origin = Vec3::Zero();    // body frame: where the foot hung when the search began
   Vec3 search_target = Vec3::Zero();    // body frame: the position being moved to
   int foothold_failures = 0;            // searches that found no ground, since the start
+  // a horizontal move (kShift): its direction (body frame), the distance still to go, and the
+  // height the foot travels at
+  Vec3 shift_direction = Vec3::Zero();
+  double shift_remaining = 0.0;
+  double shift_height = 0.0;
+  double skip_height = 0.0;  // m the leg has been lifted by skips in this move
+  int skips = 0;             // skipping manoeuvres, since the start
+  bool at_highest = false;   // a skip found the leg as high as it goes
 };
 
 struct TerrainState {

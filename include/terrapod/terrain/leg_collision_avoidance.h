@@ -1,0 +1,29 @@
+// Leg collision avoidance (the paper's third leg positioning mechanism): a leg that meets an
+// obstacle while moving horizontally skips over it: a short move back, a lift by a set amount,
+// and the movement reissued, repeated while the collision persists, up to the leg's highest
+// position.
+//
+// Reads:  the commanded and the measured foot (a blocked leg lags behind its command: its servos
+//         are at their torque limit against the obstacle).
+// Writes: the leg's commanded foot and its skip count; at the end of the move the leg descends
+//         (ground accommodation takes over).
+#pragma once
+
+#include "terrapod/model/leg_kinematics.h"
+#include "terrapod/posture/posture_distance.h"
+#include "terrapod/terrain/terrain_config.h"
+#include "terrapod/terrain/terrain_state.h"
+
+namespace terrapod {
+
+// Starts a horizontal move of the foot by `delta` (body frame; its z is ignored): the foot is
+// lifted by shift_lift, moved, and let down. A 2-joint leg moves only along x.
+void BeginShift(const TerrainConfig& config, LegTerrainState& state, const Vec3& p_BF,
+                const Vec3& delta) noexcept;
+
+// One tick of the move. `measured` is the foot where the joint sensors put it.
+void ShiftLeg(const LegModel& leg, const JointAngleLevers& levers, const TerrainConfig& config,
+              double dt, const Vec3& measured, LegTerrainState& state, JointAngles& q,
+              Vec3& p_BF) noexcept;
+
+}  // namespace terrapod

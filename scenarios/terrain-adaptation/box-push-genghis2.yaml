@@ -1,0 +1,13 @@
+# A leg pushed horizontally into a box skips over it: leg 1 (front left) is moved 4.5 cm
+# forward at t = 3 s, into a 4 cm high, 1.2 cm thick box 1 cm ahead of its foot. Leg collision avoidance backs
+# off, lifts and reissues the move until the foot is past the box, then lets it down.
+name: box-push-genghis2
+robot: genghis2
+duration: 12
+levels: {posture: true, terrain: true, movement: false, drive: false}
+terrain:
+  - {type: box, center: [0.172, 0.15], size: [0.012, 0.12], height: 0.04}
+leg_moves:
+  - {t: 3, leg: 1, dx: 0.045}
+goal: none
+physics: {terrain_resolution: 0.005}   # resolve the thin box

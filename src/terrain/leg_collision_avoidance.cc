@@ -1,0 +1,59 @@
+#include "terrapod/terrain/leg_collision_avoidance.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "terrapod/terrain/leg_motion.h"
+
+namespace terrapod {
+
+void BeginShift(const TerrainConfig& config, LegTerrainState& state, const Vec3& p_BF,
+                const Vec3& delta) noexcept {
+  const Vec3 horizontal(delta.x(), delta.y(), 0.0);
+  state.shift_remaining = horizontal.norm();
+  if (state.shift_remaining < 1e-6) return;
+  state.shift_direction = horizontal / state.shift_remaining;
+  state.shift_height = p_BF.z() + config.shift_lift;
+  state.skip_height = 0.0;
+  state.at_highest = false;
+  state.mode = LegTerrainMode::kShift;
+}
+
+void ShiftLeg(const LegModel& leg, const JointAngleLevers& levers, const TerrainConfig& config,
+              double dt, const Vec3& measured, LegTerrainState& state, JointAngles& q,
+              Vec3& p_BF) noexcept {
+  const double step = config.shift_speed * dt;
+  if (p_BF.z() < state.shift_height - 1e-4) {  // first off the ground
+    const Vec3 up =
+        MoveFoot(leg, levers, Vec3(0, 0, std::min(step, state.shift_height - p_BF.z())), q, p_BF);
+    if (up.z() > 1e-5) return;
+    state.shift_height = p_BF.z();  // as high as it goes
+  }
+  if (state.shift_remaining < 1e-3) {  // there: let the foot down
+    state.mode = LegTerrainMode::kDescend;
+    return;
+  }
+  const Vec3& direction = state.shift_direction;
+  // the foot lags its command along the move: something is in the way
+  const double lag = direction.dot(p_BF - measured);
+  if (config.leg_collision_avoidance && lag > config.collision_lag) {
+    // skip: back off, lift, and go on from there
+    const Vec3 back = MoveFoot(leg, levers, -config.skip_back * direction, q, p_BF);
+    state.shift_remaining -= direction.dot(back);
+    const Vec3 lifted = MoveFoot(leg, levers, Vec3(0, 0, config.skip_lift), q, p_BF);
+    state.shift_height = p_BF.z();
+    state.skip_height += lifted.z();
+    state.at_highest = lifted.z() < 0.5 * config.skip_lift;
+    ++state.skips;
+    return;
+  }
+  const Vec3 moved =
+      MoveFoot(leg, levers, std::min(step, state.shift_remaining) * direction, q, p_BF);
+  const double progress = direction.dot(moved);
+  state.shift_remaining -= progress;
+  if (progress < 0.2 * std::min(step, state.shift_remaining + progress)) {
+    state.shift_remaining = 0.0;  // at the edge of its workspace: this is as far as it goes
+  }
+}
+
+}  // namespace terrapod

@@ -165,6 +165,15 @@ Release PlanRelease(const RobotModel& robot, const Scenario& scenario, const Ter
 
   Release release;
   release.body_z = median - reference_z;
+  // never inside the ground: the underside clears whatever is below the body
+  const Vec3 h = robot.body.size / 2;
+  for (double u = -h.x(); u <= h.x() + 1e-9; u += h.x() / 8) {
+    for (double v = -h.y(); v <= h.y() + 1e-9; v += h.y() / 4) {
+      const double under = terrain.Height(scenario.start_x + c * u - s * v,
+                                          scenario.start_y + s * u + c * v);
+      release.body_z = std::max(release.body_z, under + h.z() + kReleaseClearance);
+    }
+  }
   for (int i = 0; i < n; ++i) {
     const LegModel& leg = robot.legs[i];
     release.q[i] = leg.q_reference;

@@ -112,3 +112,34 @@ TEST(TerrainAdaptationHexapod3, SlopeAdaptationRaisesTheStabilityMarginOnAFiftee
 
 }  // namespace
 }  // namespace terrapod::sim
+
+namespace terrapod::sim {
+namespace {
+
+// With foot switches, ground accommodation need not wait for still joints: the same uneven
+// ground is settled on sooner (the paper's prediction for contact sensors).
+TEST(TerrainAdaptationGenghis2, FootSwitchesSettleSoonerThanLoadSensing) {
+  const Outcome loads = RunExperiment("uneven-genghis2");
+  const Outcome switches = RunExperiment("uneven-genghis2-contacts");
+  ASSERT_TRUE(loads.result.metrics.all_feet_contact_time &&
+              switches.result.metrics.all_feet_contact_time);
+  RecordProperty("all_feet_loads", std::to_string(*loads.result.metrics.all_feet_contact_time));
+  RecordProperty("all_feet_switches",
+                 std::to_string(*switches.result.metrics.all_feet_contact_time));
+  EXPECT_LT(*switches.result.metrics.all_feet_contact_time,
+            0.5 * *loads.result.metrics.all_feet_contact_time);
+  ExpectSettledOnAllFeet(switches, 5.0);
+}
+
+// A block under the belly, taller than the body's clearance: with obstacle avoidance the body
+// contact raises the body off it and the robot stands on all feet; without, it rests on it.
+TEST(TerrainAdaptationHexapod3, ABellyContactRaisesTheBodyOffTheObstacle) {
+  const Outcome on = RunExperiment("belly-box-on-hexapod3");
+  const Outcome off = RunExperiment("belly-box-off-hexapod3");
+  EXPECT_TRUE(on.result.metrics.settled_time.has_value());
+  EXPECT_FALSE(off.result.metrics.settled_time.has_value());
+  EXPECT_FALSE(on.result.metrics.fell);
+}
+
+}  // namespace
+}  // namespace terrapod::sim

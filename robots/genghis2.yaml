@@ -33,13 +33,16 @@ sensors:
 
 leg_types:
   genghis_leg:
+    # Servos: 5.2 rad/s (0.2 s per 60 deg) and 1.2 N m, a standard-size hobby servo (the paper
+    # gives no figure). At 0.8 N m the pitch servos saturate when two or three legs carry a
+    # tilted body, and the legs sag.
     joints:
       # Yaw about the vertical: a positive angle turns the leg counter-clockwise seen from above
       # (backward on the left side, forward on the right).
-      - {name: yaw, axis: [0, 0, 1], range_deg: [-40, 40], max_speed: 5.2, max_torque: 0.8}
+      - {name: yaw, axis: [0, 0, 1], range_deg: [-40, 40], max_speed: 5.2, max_torque: 1.2}
       # Pitch about the horizontal axis across the leg; with axis [0, -1, 0] a positive angle
       # raises the leg, -90 deg points it straight down.
-      - {name: pitch, axis: [0, -1, 0], range_deg: [-100, 45], max_speed: 5.2, max_torque: 0.8}
+      - {name: pitch, axis: [0, -1, 0], range_deg: [-100, 45], max_speed: 5.2, max_torque: 1.2}
     links:
       # coxa: 0.03 (0.008^2) / 2, 0.03 (3 0.008^2 + 0.015^2) / 12 (twice)
       - {length: 0.015, radius: 0.008, mass: 0.03, inertia: [9.6e-7, 1.0425e-6, 1.0425e-6]}

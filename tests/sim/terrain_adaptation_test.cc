@@ -82,8 +82,6 @@ TEST_P(TerrainAdaptation, ALegPushedIntoABoxSkipsOverIt) {
   EXPECT_GT(o.clearance_at_end, 0.02);
 }
 
-INSTANTIATE_TEST_SUITE_P(Robots, TerrainAdaptation, ::testing::Values("genghis2", "hexapod3"));
-
 // hexapod3's 3-joint leg goes past the box and puts its foot down on the far side.
 TEST(TerrainAdaptationHexapod3, APushedLegEndsOnTheFarSideOfTheBoxOnTheGround) {
   const Outcome o = RunExperiment("box-push-hexapod3");
@@ -97,11 +95,10 @@ TEST(TerrainAdaptationHexapod3, OneLegOverAThirteenCentimetreHoleSettlesOnAllFee
   ExpectSettledOnAllFeet(RunExperiment("hole-under-leg-hexapod3"), 15.0);
 }
 
-// On a 15 degree slope, slope adaptation raises the least stability margin (hexapod3; on
-// genghis2 the lateral edge limits the margin either way, see issue 4).
-TEST(TerrainAdaptationHexapod3, SlopeAdaptationRaisesTheStabilityMarginOnAFifteenDegreeSlope) {
-  const Outcome on = RunExperiment("slope15-on-hexapod3");
-  const Outcome off = RunExperiment("slope15-off-hexapod3");
+// On a 15 degree slope (uphill ahead), slope adaptation raises the least stability margin.
+TEST_P(TerrainAdaptation, SlopeAdaptationRaisesTheStabilityMarginOnAFifteenDegreeSlope) {
+  const Outcome on = RunExperiment("slope15-on-" + GetParam());
+  const Outcome off = RunExperiment("slope15-off-" + GetParam());
   ASSERT_TRUE(on.result.metrics.min_stability_margin && off.result.metrics.min_stability_margin);
   RecordProperty("margin_on", std::to_string(*on.result.metrics.min_stability_margin));
   RecordProperty("margin_off", std::to_string(*off.result.metrics.min_stability_margin));
@@ -109,6 +106,8 @@ TEST(TerrainAdaptationHexapod3, SlopeAdaptationRaisesTheStabilityMarginOnAFiftee
   EXPECT_GT(*on.result.metrics.min_stability_margin,
             *off.result.metrics.min_stability_margin + 0.005);
 }
+
+INSTANTIATE_TEST_SUITE_P(Robots, TerrainAdaptation, ::testing::Values("genghis2", "hexapod3"));
 
 }  // namespace
 }  // namespace terrapod::sim

@@ -68,6 +68,11 @@ TEST_P(TerrainAdaptation, OverAHoleTooDeepTheLegSearchesAndTheRobotStaysUp) {
   EXPECT_GT(o.clearance_at_end, 0.02);
 }
 
+// genghis2, one leg over an 8 cm deep hole: about the deepest its legs reach.
+TEST(TerrainAdaptationGenghis2, OneLegOverAnEightCentimetreHoleSettlesOnAllFeet) {
+  ExpectSettledOnAllFeet(RunExperiment("hole-8cm-under-leg-genghis2"), 15.0);
+}
+
 // A leg pushed horizontally into a 4 cm box skips over it: it backs off and lifts at least once,
 // and its foot ends beyond the box's near face, the robot still up.
 TEST_P(TerrainAdaptation, ALegPushedIntoABoxSkipsOverIt) {
@@ -90,7 +95,8 @@ TEST(TerrainAdaptationHexapod3, APushedLegEndsOnTheFarSideOfTheBoxOnTheGround) {
   EXPECT_EQ(o.feet_down_at_end, o.result.metrics.leg_count);
 }
 
-// One leg over a 13 cm deep hole (hexapod3; genghis2 does not manage it yet, see issue 4).
+// One leg over a 13 cm deep hole (hexapod3; genghis2's legs cannot reach that deep, see the
+// scenario file).
 TEST(TerrainAdaptationHexapod3, OneLegOverAThirteenCentimetreHoleSettlesOnAllFeet) {
   ExpectSettledOnAllFeet(RunExperiment("hole-under-leg-hexapod3"), 15.0);
 }

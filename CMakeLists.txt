@@ -47,7 +47,8 @@ target_link_libraries(terrapod_terrain PUBLIC terrapod_posture terrapod_model)
 add_library(terrapod_controller src/controller.cc)
 target_link_libraries(terrapod_controller PUBLIC terrapod_terrain terrapod_posture terrapod_model)
 
-add_library(terrapod_io src/io/input_error.cc src/io/yaml_reader.cc src/io/robot_file.cc
+add_library(terrapod_io src/io/input_error.cc src/io/input_file.cc src/io/yaml_reader.cc
+  src/io/robot_file.cc
   src/io/scenario.cc src/io/scenario_file.cc)
 target_link_libraries(terrapod_io PUBLIC terrapod_model PRIVATE yaml-cpp)
 target_compile_definitions(terrapod_io PUBLIC TERRAPOD_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

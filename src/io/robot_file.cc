@@ -11,6 +11,7 @@
 #include <set>
 #include <sstream>
 
+#include "input_file.h"
 #include "terrapod/io/input_error.h"
 #include "terrapod/model/leg_kinematics.h"
 #include "yaml_reader.h"
@@ -80,13 +81,11 @@ SensorSuite ReadSensors(const YamlReader& sensors) {
   sensors.ExpectKeys({"load_valid_only_when_still", "foot_contacts", "inclinometer",
                       "body_contacts", "whiskers", "whisker_length", "range_sensors", "range_max"});
   SensorSuite suite;
-  auto flag = [&](std::string_view key, bool& value) {
-    if (auto v = sensors.OptionalBool(key)) value = *v;
-  };
-  flag("load_valid_only_when_still", suite.load_valid_only_when_still);
-  flag("foot_contacts", suite.foot_contacts);
-  flag("body_contacts", suite.body_contacts);
-  flag("whiskers", suite.whiskers);
+  suite.load_valid_only_when_still =
+      sensors.BoolOr("load_valid_only_when_still", suite.load_valid_only_when_still);
+  suite.foot_contacts = sensors.BoolOr("foot_contacts", suite.foot_contacts);
+  suite.body_contacts = sensors.BoolOr("body_contacts", suite.body_contacts);
+  suite.whiskers = sensors.BoolOr("whiskers", suite.whiskers);
   if (auto inclinometer = sensors.OptionalString("inclinometer")) {
     if (*inclinometer != "none" && *inclinometer != "pitch" && *inclinometer != "pitch_roll") {
       sensors["inclinometer"].Fail("one of none, pitch, pitch_roll");
@@ -324,15 +323,7 @@ RobotModel ParseRobotYaml(const std::string& yaml_text, const std::string& file_
 }
 
 RobotModel LoadRobotFile(const std::string& path) {
-  if (std::filesystem::is_directory(path)) {
-    throw InputError(path + ": cannot read the file: it is a directory");
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open the file: " + std::strerror(errno));
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw InputError(path + ": cannot read the file: " + std::strerror(errno));
-  return ParseRobotYaml(text.str(), path);
+  return ParseRobotYaml(ReadInputFile(path), path);
 }
 
 std::string ResolveRobotPath(const std::string& name_or_path) {

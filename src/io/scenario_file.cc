@@ -11,6 +11,7 @@
 #include <set>
 #include <sstream>
 
+#include "input_file.h"
 #include "terrapod/io/input_error.h"
 #include "terrapod/io/robot_file.h"
 #include "yaml_reader.h"
@@ -354,15 +355,14 @@ TerrainConfig ReadTerrainLevel(const YamlReader& map) {
   map.ExpectKeys({"ground_accommodation", "foothold_search", "leg_collision_avoidance",
                   "slope_adaptation", "slope_mode", "obstacle_avoidance", "extreme_situations"});
   TerrainConfig config;
-  auto flag = [&](std::string_view key, bool& value) {
-    if (auto v = map.OptionalBool(key)) value = *v;
-  };
-  flag("ground_accommodation", config.ground_accommodation);
-  flag("foothold_search", config.foothold_search);
-  flag("leg_collision_avoidance", config.leg_collision_avoidance);
-  flag("slope_adaptation", config.slope_adaptation);
-  flag("obstacle_avoidance", config.obstacle_avoidance);
-  flag("extreme_situations", config.extreme_situations);
+  for (auto [key, value] : {std::pair{"ground_accommodation", &config.ground_accommodation},
+                            {"foothold_search", &config.foothold_search},
+                            {"leg_collision_avoidance", &config.leg_collision_avoidance},
+                            {"slope_adaptation", &config.slope_adaptation},
+                            {"obstacle_avoidance", &config.obstacle_avoidance},
+                            {"extreme_situations", &config.extreme_situations}}) {
+    *value = map.BoolOr(key, *value);
+  }
   if (auto mode = map.OptionalString("slope_mode")) {
     if (*mode == "parallel") {
       config.slope_mode = SlopeMode::kParallel;
@@ -417,15 +417,8 @@ Scenario ParseScenarioYaml(const std::string& text, const std::string& file_name
 }
 
 Scenario LoadScenarioFile(const std::string& path) {
-  if (std::filesystem::is_directory(path)) {
-    throw InputError(path + ": cannot read the file: it is a directory");
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open the file: " + std::strerror(errno));
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw InputError(path + ": cannot read the file: " + std::strerror(errno));
-  return ParseScenarioYaml(text.str(), path, std::filesystem::path(path).parent_path().string());
+  return ParseScenarioYaml(ReadInputFile(path), path,
+                           std::filesystem::path(path).parent_path().string());
 }
 
 }  // namespace terrapod

@@ -70,6 +70,10 @@ class YamlReader {
   std::optional<int> OptionalInt(std::string_view key) const;
   std::optional<std::string> OptionalString(std::string_view key) const;
   std::optional<bool> OptionalBool(std::string_view key) const;
+  // The value of an optional boolean key, or `fallback` when absent.
+  bool BoolOr(std::string_view key, bool fallback) const {
+    return OptionalBool(key).value_or(fallback);
+  }
 
   // Throws InputError for this field: "expected `expected`, got" the value as written in the file
   // (or `got` when given).

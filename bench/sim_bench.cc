@@ -1,5 +1,5 @@
-// The closed loop in the simulator (sensors, controller, servos and physics) for genghis2 on
-// rough terrain, against bare mj_step on the same model. Targets: at least 50 times real time
+// The closed loop in the simulator (sensors, controller with posture and terrain levels, servos
+// and physics) for genghis2 on rough terrain, against bare mj_step on the same model. Targets: at least 50 times real time
 // on one core, and the controller under 5% of the time of a physics step.
 #include <benchmark/benchmark.h>
 
@@ -13,8 +13,12 @@
 namespace terrapod::sim {
 namespace {
 
+// the rough-ground scenario, with every level the controller has so far
 Scenario RoughScenario() {
-  return LoadScenarioFile(std::string(TERRAPOD_SOURCE_DIR) + "/scenarios/terrain/rough.yaml");
+  Scenario s =
+      LoadScenarioFile(std::string(TERRAPOD_SOURCE_DIR) + "/scenarios/terrain/rough.yaml");
+  s.levels.terrain = true;
+  return s;
 }
 
 // The robot landed and settled, so each iteration measures steady work.

@@ -101,7 +101,7 @@ void WriteBodySensorsSites(std::ostringstream& x, const RobotModel& robot) {
 }
 
 void WriteTerrain(std::ostringstream& x, const TerrainMap& terrain, const HfieldLayout& hf,
-                  const Scenario& scenario, const RobotModel& robot) {
+                  const RobotModel& robot) {
   const auto& b = hf.bounds;
   x << "    <geom name=\"terrain\" type=\"hfield\" hfield=\"terrain\" group=\"2\" pos=\""
     << Vec((b.x_min + b.x_max) / 2, (b.y_min + b.y_max) / 2, hf.z_base)
@@ -128,7 +128,6 @@ void WriteTerrain(std::ostringstream& x, const TerrainMap& terrain, const Hfield
     x << "    </body>\n";
     ++k;
   }
-  (void)scenario;
 }
 
 }  // namespace
@@ -156,9 +155,9 @@ Release PlanRelease(const RobotModel& robot, const Scenario& scenario, const Ter
                                scenario.start_y + s * p.x() + c * p.y()) +
                 leg.links[leg.joint_count - 1].radius + kReleaseClearance;
   }
-  std::array<double, kMaxLegs> sorted = ground;
-  std::sort(sorted.begin(), sorted.begin() + robot.leg_count);
   const int n = robot.leg_count;
+  std::vector<double> sorted(ground.begin(), ground.begin() + n);
+  std::sort(sorted.begin(), sorted.end());
   const double median = (sorted[(n - 1) / 2] + sorted[n / 2]) / 2;
   double reference_z = 0.0;
   for (int i = 0; i < n; ++i) reference_z += robot.legs[i].p_BF_reference.z() / n;
@@ -213,7 +212,7 @@ std::string BuildMjcf(const RobotModel& robot, const Scenario& scenario, const T
     << Num(hf.z_range) << " 0.1\"/>\n  </asset>\n";
   x << "  <worldbody>\n";
   x << "    <light directional=\"true\" pos=\"0 0 3\" dir=\"0.3 0.2 -1\"/>\n";
-  WriteTerrain(x, terrain, hf, scenario, robot);
+  WriteTerrain(x, terrain, hf, robot);
 
   const Vec3 h = robot.body.size / 2;
   x << "    <body name=\"torso\" pos=\"" << Vec(scenario.start_x, scenario.start_y, release.body_z)

@@ -97,7 +97,6 @@ double MetricsRecorder::GoalProgress(const World& world) const {
 void MetricsRecorder::Record(const World& world, const ControllerState& state, double t) {
   const RobotModel& robot = world.robot();
   const mjData* d = world.data();
-  const mjModel* m = world.model();
   const mjtNum* p = d->xpos + 3 * world.torso_body();
   const mjtNum* R = d->xmat + 9 * world.torso_body();
   metrics_.sim_time = t;
@@ -169,7 +168,6 @@ void MetricsRecorder::Record(const World& world, const ControllerState& state, d
       belly_on_ground = true;
     }
   }
-  (void)m;
   if (belly_on_ground && feet_down < 3) {
     if (resting_since_ < 0) resting_since_ = t;
   } else {

@@ -44,8 +44,12 @@ add_library(terrapod_terrain
   src/terrain/terrain_level.cc)
 target_link_libraries(terrapod_terrain PUBLIC terrapod_posture terrapod_model)
 
+add_library(terrapod_movement src/movement/token_ring.cc)
+target_link_libraries(terrapod_movement PUBLIC terrapod_model)
+
 add_library(terrapod_controller src/controller.cc)
-target_link_libraries(terrapod_controller PUBLIC terrapod_terrain terrapod_posture terrapod_model)
+target_link_libraries(terrapod_controller PUBLIC terrapod_movement terrapod_terrain
+  terrapod_posture terrapod_model)
 
 add_library(terrapod_io src/io/input_error.cc src/io/input_file.cc src/io/yaml_reader.cc
   src/io/robot_file.cc

@@ -14,6 +14,7 @@ terrapod_test(model_tests unit model/leg_kinematics_test.cc model/robot_model_te
 terrapod_test(posture_tests unit posture/rigid_transform_test.cc posture/posture_distance_test.cc
   posture/optimal_posture_test.cc posture/balances_test.cc posture/two_joint_balances_test.cc)
 terrapod_test(io_tests unit io/robot_file_test.cc io/scenario_file_test.cc)
+terrapod_test(movement_tests unit movement/token_ring_test.cc)
 terrapod_test(controller_tests unit controller/controller_test.cc controller/allocation_test.cc)
 terrapod_test(sim_tests unit sim/terrain_map_test.cc sim/sim_unit_test.cc)
 terrapod_test(scenario_tests scenario sim/scenario_run_test.cc sim/terrain_adaptation_test.cc)

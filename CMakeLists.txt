@@ -44,8 +44,8 @@ add_library(terrapod_terrain
   src/terrain/terrain_level.cc)
 target_link_libraries(terrapod_terrain PUBLIC terrapod_posture terrapod_model)
 
-add_library(terrapod_movement src/movement/token_ring.cc)
-target_link_libraries(terrapod_movement PUBLIC terrapod_model)
+add_library(terrapod_movement src/movement/token_ring.cc src/movement/movement_level.cc)
+target_link_libraries(terrapod_movement PUBLIC terrapod_terrain terrapod_model)
 
 add_library(terrapod_controller src/controller.cc)
 target_link_libraries(terrapod_controller PUBLIC terrapod_movement terrapod_terrain

@@ -168,8 +168,8 @@ Release PlanRelease(const RobotModel& robot, const Scenario& scenario, const Ter
   const Vec3 h = robot.body.size / 2;
   for (double u = -h.x(); u <= h.x() + 1e-9; u += h.x() / 8) {
     for (double v = -h.y(); v <= h.y() + 1e-9; v += h.y() / 4) {
-      const double under = terrain.Height(scenario.start_x + c * u - s * v,
-                                          scenario.start_y + s * u + c * v);
+      const double under =
+          terrain.Height(scenario.start_x + c * u - s * v, scenario.start_y + s * u + c * v);
       release.body_z = std::max(release.body_z, under + h.z() + kReleaseClearance);
     }
   }

@@ -29,15 +29,20 @@ Controller::Controller(const RobotModel& robot, const ControllerConfig& config)
     : robot_(robot),
       config_(config),
       balances_(robot, config.posture),
-      terrain_(robot, config.terrain) {
-  if (config.levels.movement || config.levels.drive) {
-    throw std::invalid_argument("the movement and drive levels are not built yet: switch them off");
+      terrain_(robot, config.terrain),
+      movement_(robot, config.movement) {
+  if (config.levels.drive) {
+    throw std::invalid_argument("the drive level is not built yet: switch it off");
+  }
+  if (config.levels.movement && !config.levels.terrain) {
+    throw std::invalid_argument("the movement level steps through the terrain level: switch it on");
   }
   Reset();
 }
 
 void Controller::Reset() noexcept {
   state_ = ControllerState{};
+  state_.movement = movement_.InitialState();
   for (int i = 0; i < robot_.leg_count; ++i) state_.supporting[i] = true;
 }
 
@@ -46,7 +51,8 @@ void Controller::RequestLegShift(int leg, const Vec3& delta) noexcept {
   if (!delta.allFinite()) return;
   LegTerrainState& s = state_.terrain.legs[leg];
   if (s.mode != LegTerrainMode::kSupport) return;
-  BeginShift(config_.terrain, s, state_.command.feet.p_BF[leg], delta);
+  BeginShift(config_.terrain.shift_lift, config_.terrain.shift_speed, s,
+             state_.command.feet.p_BF[leg], delta);
 }
 
 void Controller::Seed(const SensorFrame& frame) noexcept {
@@ -64,12 +70,17 @@ void Controller::Seed(const SensorFrame& frame) noexcept {
   state_.initialized = true;
 }
 
-JointTargets Controller::Step(const SensorFrame& frame, const DriveCommand& /*command*/,
+JointTargets Controller::Step(const SensorFrame& frame, const DriveCommand& command,
                               double dt) noexcept {
   if (!state_.initialized) Seed(frame);
   if (!(dt > 0.0) || !std::isfinite(dt)) dt = 0.0;  // a bad clock moves nothing
   state_.time += dt;
 
+  if (config_.levels.movement && dt > 0.0) {
+    movement_.Step(command, state_.command.feet, state_.movement, state_.terrain);
+    state_.steps = state_.movement.steps;
+    state_.direction_inversions = state_.movement.direction_inversions;
+  }
   if (config_.levels.terrain && dt > 0.0) {
     LegMask all{};
     for (int i = 0; i < robot_.leg_count; ++i) all[i] = true;

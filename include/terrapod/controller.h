@@ -3,7 +3,7 @@
 //
 //   SensorFrame + DriveCommand
 //     drive      task level: whiskers, cliffs, stuck -> speed and turn          (later issue)
-//     movement   task level: token ring, stepping legs, strokes (eqs. 8-10)      (later issue)
+//     movement   task level: token ring, stepping legs, strokes (eqs. 8-10)      (movement/)
 //     terrain    environment level: leg and body positioning mechanisms         (terrain/)
 //     posture    proprioceptive level: the balances (eqs. 4-7, 11-13)
 //   -> JointTargets
@@ -18,6 +18,7 @@
 
 #include "terrapod/model/leg_kinematics.h"
 #include "terrapod/model/robot_model.h"
+#include "terrapod/movement/movement_level.h"
 #include "terrapod/posture/balances.h"
 #include "terrapod/robot_interface.h"
 #include "terrapod/terrain/terrain_config.h"
@@ -38,6 +39,7 @@ struct ControllerConfig {
   Levels levels;
   BalanceConfig posture;
   TerrainConfig terrain;
+  MovementConfig movement;
 };
 
 // What a leg is doing, as the paper's gait diagrams show it.
@@ -57,6 +59,7 @@ struct ControllerState {
   int direction_inversions = 0;
   BalanceTick last_balance;            // what the balances did in the last tick
   TerrainState terrain;                // the terrain level's memory
+  MovementState movement;              // the movement level's: tokens, steps
   double distance_to_reference = 0.0;  // D (eq. 1) of the commanded posture, m^2
 };
 
@@ -90,6 +93,7 @@ class Controller {
   ControllerConfig config_;
   Balances balances_;
   TerrainLevel terrain_;
+  MovementLevel movement_;
   ControllerState state_;
 };
 

@@ -7,13 +7,14 @@
 
 namespace terrapod {
 
-void BeginShift(const TerrainConfig& config, LegTerrainState& state, const Vec3& p_BF,
+void BeginShift(double lift, double speed, LegTerrainState& state, const Vec3& p_BF,
                 const Vec3& delta) noexcept {
   const Vec3 horizontal(delta.x(), delta.y(), 0.0);
   state.shift_remaining = horizontal.norm();
   if (state.shift_remaining < 1e-6) return;
   state.shift_direction = horizontal / state.shift_remaining;
-  state.shift_height = p_BF.z() + config.shift_lift;
+  state.shift_height = p_BF.z() + lift;
+  state.shift_speed = speed;
   state.skip_height = 0.0;
   state.at_highest = false;
   state.mode = LegTerrainMode::kShift;
@@ -22,7 +23,7 @@ void BeginShift(const TerrainConfig& config, LegTerrainState& state, const Vec3&
 void ShiftLeg(const LegModel& leg, const JointAngleLevers& levers, const TerrainConfig& config,
               double dt, const Vec3& measured, LegTerrainState& state, JointAngles& q,
               Vec3& p_BF) noexcept {
-  const double step = config.shift_speed * dt;
+  const double step = state.shift_speed * dt;
   if (p_BF.z() < state.shift_height - 1e-4) {  // first off the ground
     const Vec3 up =
         MoveFoot(leg, levers, Vec3(0, 0, std::min(step, state.shift_height - p_BF.z())), q, p_BF);

@@ -20,6 +20,7 @@ Vec6 TerrainLevel::Step(const SensorFrame& frame, const LegMask& legs, double dt
                         PostureCommand& command, LegMask& supporting,
                         TerrainState& state) const noexcept {
   const RobotModel& robot = robot_;
+  const double descent = config_.descent_speed;
   for (int i = 0; i < robot.leg_count; ++i) {
     if (!legs[i]) continue;
     const LegModel& leg = robot.legs[i];
@@ -45,13 +46,13 @@ Vec6 TerrainLevel::Step(const SensorFrame& frame, const LegMask& legs, double dt
         // the search is over, but the leg keeps reaching down: the body's descent may bring the
         // ground within its reach
         if (config_.ground_accommodation && s.support != Support::kUnknown) {
-          AccommodateLeg(leg, levers_[i], config_, dt, s, q, p);
+          AccommodateLeg(leg, levers_[i], descent, dt, s, q, p);
           if (s.mode != LegTerrainMode::kSupport) s.mode = LegTerrainMode::kFailed;
         }
         break;
       default:
         if (!config_.ground_accommodation) break;
-        if (AccommodateLeg(leg, levers_[i], config_, dt, s, q, p) && config_.foothold_search) {
+        if (AccommodateLeg(leg, levers_[i], descent, dt, s, q, p) && config_.foothold_search) {
           if (s.searching) {
             NextSearchPosition(leg, config_, s);
           } else {

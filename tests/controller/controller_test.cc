@@ -66,10 +66,13 @@ TEST(Controller, NonFiniteSensorsAndClockNeverReachTheTargets) {
   EXPECT_NEAR(controller.state().time, 0.002, 1e-12);
 }
 
-TEST(Controller, LevelsNotBuiltYetAreRefused) {
+TEST(Controller, LevelsNotBuiltYetOrWithoutTheirLevelBelowAreRefused) {
   ControllerConfig config;
-  config.levels.movement = true;
+  config.levels.drive = true;
   EXPECT_THROW(Controller(ShippedRobot("hexapod3"), config), std::invalid_argument);
+  ControllerConfig movement_alone;
+  movement_alone.levels.movement = true;  // steps go through the terrain level
+  EXPECT_THROW(Controller(ShippedRobot("hexapod3"), movement_alone), std::invalid_argument);
 }
 
 TEST(Controller, ResetSeedsAgain) {

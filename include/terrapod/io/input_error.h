@@ -1,6 +1,7 @@
 // The one exception type for bad input: robot and scenario files, command-line values. Its
 // message is a single line naming the file, the field and what was wrong,
-//   robots/genghis2.yaml:31: leg_types.genghis_leg.joints[0].range_deg: expected min < max, got [40, -40]
+//   robots/genghis2.yaml:31: leg_types.genghis_leg.joints[0].range_deg: expected min < max, got
+//   [40, -40]
 // so the command-line tool can print it as it is and exit with status 2.
 #pragma once
 

@@ -102,7 +102,7 @@ struct Scenario {
   Faults faults;
   Goal goal;
   PhysicsSettings physics;
-  TerrainConfig terrain_level;  // which terrain mechanisms run (when the terrain level does)
+  TerrainConfig terrain_level;     // which terrain mechanisms run (when the terrain level does)
   std::vector<LegMove> leg_moves;  // sorted by t
 };
 

@@ -28,6 +28,7 @@ class TokenRing {
   // ring[k] and ring[k + 1]. Every token starts with the leg after it on the ring
   // (ring[k + 1]), except as SetHolder changes it.
   TokenRing(const std::array<int, kMaxLegs>& ring, int leg_count) noexcept;
+  TokenRing() = default;  // an empty ring, to be assigned
 
   // Initial distribution in which exactly the given legs hold both their tokens. The legs must
   // be pairwise non-neighbours and cover every token; returns false (and changes nothing)

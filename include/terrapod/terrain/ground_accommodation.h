@@ -17,10 +17,9 @@
 
 namespace terrapod {
 
-// One tick for one leg. Returns true if the leg is at its lowest position and still without
-// support (the cue for the foothold search).
-bool AccommodateLeg(const LegModel& leg, const JointAngleLevers& levers,
-                    const TerrainConfig& config, double dt, LegTerrainState& state, JointAngles& q,
-                    Vec3& p_BF) noexcept;
+// One tick for one leg, descending at `speed` (m/s). Returns true if the leg is at its lowest
+// position and still without support (the cue for the foothold search).
+bool AccommodateLeg(const LegModel& leg, const JointAngleLevers& levers, double speed, double dt,
+                    LegTerrainState& state, JointAngles& q, Vec3& p_BF) noexcept;
 
 }  // namespace terrapod

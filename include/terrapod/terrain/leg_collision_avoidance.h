@@ -17,8 +17,9 @@
 namespace terrapod {
 
 // Starts a horizontal move of the foot by `delta` (body frame; its z is ignored): the foot is
-// lifted by shift_lift, moved, and let down. A 2-joint leg moves only along x.
-void BeginShift(const TerrainConfig& config, LegTerrainState& state, const Vec3& p_BF,
+// lifted by `lift` (m), moved at `speed` (m/s), and let down. A 2-joint leg moves only along x. A
+// step of the movement level is such a move.
+void BeginShift(double lift, double speed, LegTerrainState& state, const Vec3& p_BF,
                 const Vec3& delta) noexcept;
 
 // One tick of the move. `measured` is the foot where the joint sensors put it.

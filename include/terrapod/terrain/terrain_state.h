@@ -31,6 +31,7 @@ struct LegTerrainState {
   Vec3 shift_direction = Vec3::Zero();
   double shift_remaining = 0.0;
   double shift_height = 0.0;
+  double shift_speed = 0.0;  // m/s
   double skip_height = 0.0;  // m the leg has been lifted by skips in this move
   int skips = 0;             // skipping manoeuvres, since the start
   bool at_highest = false;   // a skip found the leg as high as it goes

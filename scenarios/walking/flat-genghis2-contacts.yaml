@@ -1,0 +1,8 @@
+# Smooth ground, the whole controller (posture, terrain, movement), full speed ahead.
+name: flat-genghis2-contacts
+robot: genghis2-contacts
+duration: 30
+levels: {posture: true, terrain: true, movement: true, drive: false}
+commands:
+  - {t: 0, speed: 1, turn: 0}
+goal: none

@@ -1,0 +1,66 @@
+#include "terrapod/movement/movement_level.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "terrapod/terrain/leg_collision_avoidance.h"
+
+namespace terrapod {
+
+MovementLevel::MovementLevel(const RobotModel& robot, const MovementConfig& config)
+    : robot_(robot), config_(config) {}
+
+MovementState MovementLevel::InitialState() const noexcept {
+  MovementState state;
+  state.ring = TokenRing(robot_.neighbour_ring, robot_.leg_count);
+  if (robot_.leg_count % 2 == 0) {
+    std::array<bool, kMaxLegs> every_other{};
+    for (int k = 0; k < robot_.leg_count; k += 2) every_other[robot_.neighbour_ring[k]] = true;
+    state.ring.GiveBothTokensTo(every_other);
+  }
+  return state;
+}
+
+double MovementLevel::StrokeOf(int leg, const DriveCommand& command) const noexcept {
+  const double speed = std::isfinite(command.speed) ? std::clamp(command.speed, -1.0, 1.0) : 0.0;
+  const double turn = std::isfinite(command.turn) ? std::clamp(command.turn, -1.0, 1.0) : 0.0;
+  const bool left = robot_.legs[leg].p_BM.y() > 0;
+  // turn > 0 turns left: the left side strokes less, the right more (eq. 9)
+  return config_.stroke * std::clamp(left ? speed - turn : speed + turn, -1.0, 1.0);
+}
+
+void MovementLevel::Step(const DriveCommand& command, const Posture& feet, MovementState& state,
+                         TerrainState& terrain) const noexcept {
+  const int n = robot_.leg_count;
+  const double speed = std::isfinite(command.speed) ? command.speed : 0.0;
+  // a sudden inversion of direction: every leg hands back its tokens, so the legs that had
+  // begun a step are the ones to move again (the paper's Figure 6)
+  const double direction = speed > 0 ? 1.0 : (speed < 0 ? -1.0 : 0.0);
+  if (direction != 0.0) {
+    if (state.last_direction != 0.0 && direction != state.last_direction) {
+      state.ring.ExchangeAll();
+      ++state.direction_inversions;
+    }
+    state.last_direction = direction;
+  }
+
+  std::array<bool, kMaxLegs> on_ground{};
+  for (int i = 0; i < n; ++i) on_ground[i] = terrain.legs[i].mode == LegTerrainMode::kSupport;
+  for (int i = 0; i < n; ++i) {
+    if (!on_ground[i] || !state.ring.MayStep(i, on_ground)) continue;
+    const double stroke = StrokeOf(i, command);
+    const Vec3& r = robot_.legs[i].p_BF_reference;
+    const Vec3& p = feet.p_BF[i];
+    // to the front of the stroke (the back when walking backwards), and back to the reference
+    // distance from the body
+    const Vec3 delta(r.x() + stroke / 2 - p.x(),
+                     robot_.legs[i].joint_count == 3 ? r.y() - p.y() : 0, 0.0);
+    if (delta.norm() < std::abs(stroke) / 4 || std::abs(stroke) < 1e-4) continue;  // in place
+    BeginShift(config_.step_height, config_.step_speed, terrain.legs[i], p, delta);
+    state.ring.Stepped(i);
+    on_ground[i] = false;
+    ++state.steps[i];
+  }
+}
+
+}  // namespace terrapod

@@ -105,7 +105,7 @@ TEST(ScenarioRun, SameScenarioAndSeedGiveTheSameResultBitForBit) {
 
 TEST(ScenarioRun, ALevelNotBuiltYetIsBadInput) {
   Scenario scenario = LoadScenarioFile(ScenarioPath("stand-flat.yaml"));
-  scenario.levels.movement = true;
+  scenario.levels.drive = true;
   EXPECT_THROW(RunScenario(scenario), InputError);
 }
 

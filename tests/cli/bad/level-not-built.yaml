@@ -1,3 +1,3 @@
 name: bad
 robot: genghis2
-levels: {movement: true}
+levels: {drive: true}

@@ -19,6 +19,11 @@ TickLog::TickLog(const std::string& path, const RobotModel& robot)
     for (int j = 0; j < kMaxJointsPerLeg; ++j) out_ << "," << l << "q" << j;
     for (int j = 0; j < kMaxJointsPerLeg; ++j) out_ << "," << l << "load" << j;
   }
+  // the token shared by each pair of ring neighbours, named after the two legs
+  for (int k = 0; k < robot.leg_count; ++k) {
+    out_ << ",token_" << robot.neighbour_ring[k] + 1 << "_"
+         << robot.neighbour_ring[(k + 1) % robot.leg_count] + 1;
+  }
   out_ << "\n";
   out_.precision(6);
 }
@@ -44,6 +49,7 @@ void TickLog::Write(const TickView& tick) {
       if (j < joints) out_ << d->actuator_force[tick.world.leg(i).actuator[j]];
     }
   }
+  for (int k = 0; k < leg_count_; ++k) out_ << "," << tick.state.movement.ring.Holder(k) + 1;
   out_ << "\n";
   if (!out_) throw InputError(path_ + ": cannot write the log: " + std::strerror(errno));
 }

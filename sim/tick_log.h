@@ -1,7 +1,7 @@
 // The CSV log of a run, one row per control tick: time, body pose (world frame, m and rad, yaw
 // pitch roll as Rz Ry Rx), then per leg its phase, whether its foot touches the ground, its
 // foot target (body frame, m), its joint angles (rad) and loads (N m). Columns in
-// docs/results.md. The token holders of the movement level are not logged yet.
+// docs/results.md. Last, the holder of each token of the movement level's ring.
 #pragma once
 
 #include <fstream>

@@ -13,7 +13,8 @@ endfunction()
 terrapod_test(model_tests unit model/leg_kinematics_test.cc model/robot_model_test.cc)
 terrapod_test(posture_tests unit posture/rigid_transform_test.cc posture/posture_distance_test.cc
   posture/optimal_posture_test.cc posture/balances_test.cc posture/two_joint_balances_test.cc)
-terrapod_test(io_tests unit io/robot_file_test.cc io/scenario_file_test.cc)
+terrapod_test(io_tests unit io/robot_file_test.cc io/scenario_file_test.cc
+  io/gait_diagram_test.cc)
 terrapod_test(movement_tests unit movement/token_ring_test.cc)
 terrapod_test(controller_tests unit controller/controller_test.cc controller/allocation_test.cc)
 terrapod_test(sim_tests unit sim/terrain_map_test.cc sim/sim_unit_test.cc)
@@ -34,6 +35,9 @@ add_test(NAME cli.run_rejects.missing-file
 add_test(NAME cli.run_rejects.unwritable-json
   COMMAND ${expect} "/no/such/dir/r.json" $<TARGET_FILE:terrapod> run stand-flat --json
   /no/such/dir/r.json --quiet)
+add_test(NAME cli.gait_rejects.missing-log
+  COMMAND ${expect} "no-such-log.csv" $<TARGET_FILE:terrapod> gait no-such-log.csv --svg out.svg)
+set_tests_properties(cli.gait_rejects.missing-log PROPERTIES LABELS scenario)
 add_test(NAME cli.posture_rejects.bad-robot
   COMMAND ${expect} "nosuch" $<TARGET_FILE:terrapod> posture nosuch)
 set_tests_properties(cli.run_rejects.missing-file cli.run_rejects.unwritable-json

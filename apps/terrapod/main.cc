@@ -11,6 +11,7 @@ int main(int argc, char** argv) {
   terrapod::cli::AddRobotCommand(app);
   terrapod::cli::AddPostureCommand(app);
   terrapod::cli::AddRunCommand(app);
+  terrapod::cli::AddGaitCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

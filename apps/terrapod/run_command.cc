@@ -11,6 +11,7 @@
 #include "sim/scenario_runner.h"
 #include "sim/tick_log.h"
 #include "subcommands.h"
+#include "terrapod/io/gait_diagram.h"
 #include "terrapod/io/input_error.h"
 #include "terrapod/io/robot_file.h"
 #include "terrapod/io/scenario_file.h"
@@ -24,6 +25,7 @@ struct RunOptions {
   std::string scenario = kDefaultScenario;
   std::string json;
   std::string log;
+  std::string gait_svg;
   bool quiet = false;
 };
 
@@ -68,8 +70,23 @@ void Run(const RunOptions& o) {
   if (!o.log.empty())
     log = std::make_unique<sim::TickLog>(o.log, LoadRobotFile(scenario.robot_file));
   double next_progress = 0.0;
+  GaitLog gait;  // collected only when a diagram is asked for
+  const RobotModel robot = LoadRobotFile(scenario.robot_file);
+  if (!o.gait_svg.empty()) {
+    for (int k = 0; k < robot.leg_count; ++k) gait.ring.push_back(robot.neighbour_ring[k] + 1);
+    gait.phase.resize(robot.leg_count);
+    gait.contact.resize(robot.leg_count);
+  }
   const sim::RunResult result = sim::RunScenario(scenario, [&](const sim::TickView& tick) {
     if (log) log->Write(tick);
+    if (!o.gait_svg.empty()) {
+      gait.time.push_back(tick.t);
+      const std::array<bool, kMaxLegs> on = sim::FeetOnGround(tick.world);
+      for (int i = 0; i < robot.leg_count; ++i) {
+        gait.phase[i].push_back(ToString(tick.state.phase[i]));
+        gait.contact[i].push_back(on[i]);
+      }
+    }
     if (progress && tick.t >= next_progress) {
       const sim::RunMetrics& m = tick.metrics;
       std::fprintf(stderr, "\r  t %6.1f / %.0f s   distance %6.3f m   speed %5.2f cm/s ", tick.t,
@@ -80,6 +97,9 @@ void Run(const RunOptions& o) {
   });
   if (progress) std::fprintf(stderr, "\r%78s\r", "");
   if (!o.json.empty()) sim::WriteJson(sim::ToJson(result), o.json);
+  if (!o.gait_svg.empty() && !gait.time.empty()) {
+    WriteTextFile(o.gait_svg, GaitDiagramSvg(gait, "Gait diagram: " + scenario.name));
+  }
   if (!o.quiet) PrintSummary(result);
 }
 
@@ -93,6 +113,7 @@ void AddRunCommand(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--json", o->json, "Write the result as JSON to this file");
   cmd->add_option("--log", o->log, "Write a CSV row per control tick to this file");
+  cmd->add_option("--gait-svg", o->gait_svg, "Draw the gait diagram of the run to this SVG file");
   cmd->add_flag("--quiet", o->quiet, "Print nothing but errors");
   cmd->callback([o] { Run(*o); });
 }

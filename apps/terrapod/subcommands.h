@@ -9,5 +9,6 @@ namespace terrapod::cli {
 void AddRobotCommand(CLI::App& app);
 void AddPostureCommand(CLI::App& app);
 void AddRunCommand(CLI::App& app);
+void AddGaitCommand(CLI::App& app);
 
 }  // namespace terrapod::cli

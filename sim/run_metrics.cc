@@ -129,16 +129,22 @@ void MetricsRecorder::Record(const World& world, const ControllerState& state, d
   } else {
     all_down_since_ = -1.0;
   }
-  // Rule 1 and the margin are measured once the robot has settled: the release is not part
-  // of them
-  for (int i = 0; metrics_.settled_time && i < robot.leg_count; ++i) {
+  // Rule 1 and the margin are measured once the release is over: when the robot has settled;
+  // a robot that walks off at once never settles, so with the movement level on, also
+  // kSettleTime after its feet first all touched, or at kReleaseTimeout
+  const bool walking = scenario_.levels.movement;
+  const bool released = metrics_.settled_time ||
+                        (walking && metrics_.all_feet_contact_time &&
+                         t >= *metrics_.all_feet_contact_time + kSettleTime) ||
+                        (walking && t >= kReleaseTimeout);
+  for (int i = 0; released && i < robot.leg_count; ++i) {
     const int next = robot.neighbour_ring[(i + 1) % robot.leg_count];
     if (!on[robot.neighbour_ring[i]] && !on[next]) {
       ++metrics_.rule1_violations;
       break;
     }
   }
-  if (metrics_.settled_time) {
+  if (released) {
     const mjtNum* com = d->subtree_com + 3 * world.torso_body();
     const double margin = StabilityMargin(support, Vec2(com[0], com[1]));
     if (!metrics_.min_stability_margin || margin < *metrics_.min_stability_margin) {

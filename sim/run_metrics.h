@@ -78,5 +78,7 @@ inline constexpr double kFallAngle = 60.0 * M_PI / 180.0;
 inline constexpr double kRestingFallTime = 2.0;  // s
 // Settled after the release: every foot on the ground together for this long.
 inline constexpr double kSettleTime = 1.0;  // s
+// A walking robot's release is over by then in any case.
+inline constexpr double kReleaseTimeout = 3.0;  // s
 
 }  // namespace terrapod::sim

@@ -57,6 +57,7 @@ void MovementLevel::Step(const DriveCommand& command, const Posture& feet, Movem
                      robot_.legs[i].joint_count == 3 ? r.y() - p.y() : 0, 0.0);
     if (delta.norm() < std::abs(stroke) / 4 || std::abs(stroke) < 1e-4) continue;  // in place
     BeginShift(config_.step_height, config_.step_speed, terrain.legs[i], p, delta);
+    terrain.legs[i].stepping = true;
     state.ring.Stepped(i);
     on_ground[i] = false;
     ++state.steps[i];

@@ -35,6 +35,9 @@ Vec6 TerrainLevel::Step(const SensorFrame& frame, const LegMask& legs, double dt
     JointAngles& q = command.q[i];
     Vec3& p = command.feet.p_BF[i];
     if (s.support == Support::kLoaded) s.searching = false;  // ground found, wherever it was
+    // Rule 1: a supporting leg is not lowered while a neighbour is stepping
+    bool neighbour_stepping = false;
+    for (int j : robot.Neighbours(i)) neighbour_stepping |= state.legs[j].stepping;
     switch (s.mode) {
       case LegTerrainMode::kSearch:
         MoveToSearchPosition(leg, levers_[i], config_, dt, s, q, p);
@@ -52,6 +55,7 @@ Vec6 TerrainLevel::Step(const SensorFrame& frame, const LegMask& legs, double dt
         break;
       default:
         if (!config_.ground_accommodation) break;
+        if (s.mode == LegTerrainMode::kSupport && neighbour_stepping) break;
         if (AccommodateLeg(leg, levers_[i], descent, dt, s, q, p) && config_.foothold_search) {
           if (s.searching) {
             NextSearchPosition(leg, config_, s);
@@ -61,6 +65,7 @@ Vec6 TerrainLevel::Step(const SensorFrame& frame, const LegMask& legs, double dt
         }
     }
     supporting[i] = s.mode == LegTerrainMode::kSupport;
+    if (supporting[i]) s.stepping = false;  // a step ends with the foot down
   }
 
   if (config_.slope_adaptation) {

@@ -35,6 +35,7 @@ struct LegTerrainState {
   double skip_height = 0.0;  // m the leg has been lifted by skips in this move
   int skips = 0;             // skipping manoeuvres, since the start
   bool at_highest = false;   // a skip found the leg as high as it goes
+  bool stepping = false;     // the move is a step of the movement level, until the foot is down
 };
 
 struct TerrainState {

@@ -139,9 +139,8 @@ HfieldLayout PlanHfield(const Scenario& scenario, const TerrainMap& terrain) {
   if (scenario.goal.kind == Goal::Kind::kY) goal_y = scenario.goal.value;
   hf.bounds = terrain.Extent(scenario.start_x, scenario.start_y, goal_x, goal_y, 1.5);
   terrain.Sample(hf.bounds, scenario.physics.terrain_resolution, hf.heights, hf.rows, hf.cols);
-  const auto [lowest, highest] = std::minmax_element(hf.heights.begin(), hf.heights.end());
-  hf.z_base = std::min<double>(*lowest, -0.05);
-  hf.z_range = std::max<double>(*highest - hf.z_base, 0.01);
+  hf.z_base = std::min(terrain.MinHeight(hf.bounds), -0.05);
+  hf.z_range = std::max(terrain.MaxHeight(hf.bounds) - hf.z_base, 0.01);
   return hf;
 }
 

@@ -2,7 +2,8 @@
 // no hand-written model per robot. Names follow one scheme so the world can find every part:
 //   torso                      the body (free joint), box geom "torso_geom"
 //   leg{i}_link{j}, leg{i}_joint{j}, leg{i}_servo{j}   i, j 0-based
-//   leg{i}_foot (site), leg{i}_touch (touch sensor, where the robot has foot switches)
+//   leg{i}_foot (site), leg{i}_touch (touch sensor: the metrics' ground truth on every robot,
+//                              and the foot switch where the robot has one)
 //   belly{k}_touch, bumper_touch   contact sensors along the lower body and its front
 //   whisker_left, whisker_right    sites of the whiskers, looking along their z axis
 //   ir{k}_site                     sites of the infrared range sensors, likewise

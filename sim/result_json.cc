@@ -26,9 +26,10 @@ nlohmann::json ToJson(const RunResult& r) {
     skips.push_back(m.skips[i]);
   }
   // a margin of -infinity (no foot down) is not JSON: say null
-  const std::optional<double> margin =
-      m.min_stability_margin && std::isfinite(*m.min_stability_margin) ? m.min_stability_margin
-                                                                       : std::nullopt;
+  const nlohmann::json margin =
+      m.min_stability_margin && std::isfinite(*m.min_stability_margin)
+          ? nlohmann::json(*m.min_stability_margin)
+          : nlohmann::json(nullptr);
   return {
       {"scenario", r.scenario},
       {"robot", r.robot},
@@ -47,7 +48,7 @@ nlohmann::json ToJson(const RunResult& r) {
       {"foothold_failures", failures},
       {"skips", skips},
       {"rule1_violations", m.rule1_violations},
-      {"min_stability_margin", OrNull(margin)},
+      {"min_stability_margin", margin},
       {"all_feet_contact_time", OrNull(m.all_feet_contact_time)},
       {"settled_time", OrNull(m.settled_time)},
       {"joint_limit_hits", m.joint_limit_hits},

@@ -17,6 +17,7 @@ LegPhase PhaseOf(const LegTerrainState& leg) {
     case LegTerrainMode::kFailed:
       return LegPhase::kSearch;
     case LegTerrainMode::kShift:
+      if (leg.lifting) return LegPhase::kLift;
       return leg.skips > 0 && leg.skip_height > 0 ? LegPhase::kSkip : LegPhase::kTransfer;
     default:
       return LegPhase::kSupport;
@@ -82,10 +83,8 @@ JointTargets Controller::Step(const SensorFrame& frame, const DriveCommand& comm
     state_.direction_inversions = state_.movement.direction_inversions;
   }
   if (config_.levels.terrain && dt > 0.0) {
-    LegMask all{};
-    for (int i = 0; i < robot_.leg_count; ++i) all[i] = true;
     state_.posture_bias =
-        terrain_.Step(frame, all, dt, state_.command, state_.supporting, state_.terrain);
+        terrain_.Step(frame, dt, state_.command, state_.supporting, state_.terrain);
     for (int i = 0; i < robot_.leg_count; ++i) state_.phase[i] = PhaseOf(state_.terrain.legs[i]);
   }
   if (config_.levels.posture && dt > 0.0) {

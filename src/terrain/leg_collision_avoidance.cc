@@ -24,11 +24,13 @@ void ShiftLeg(const LegModel& leg, const JointAngleLevers& levers, const Terrain
               double dt, const Vec3& measured, LegTerrainState& state, JointAngles& q,
               Vec3& p_BF) noexcept {
   const double step = state.shift_speed * dt;
-  if (p_BF.z() < state.shift_height - 1e-4) {  // first off the ground
+  state.lifting = p_BF.z() < state.shift_height - 1e-4;
+  if (state.lifting) {  // first off the ground
     const Vec3 up =
         MoveFoot(leg, levers, Vec3(0, 0, std::min(step, state.shift_height - p_BF.z())), q, p_BF);
     if (up.z() > 1e-5) return;
     state.shift_height = p_BF.z();  // as high as it goes
+    state.lifting = false;
   }
   if (state.shift_remaining < 1e-3) {  // there: let the foot down
     state.mode = LegTerrainMode::kDescend;

@@ -16,13 +16,11 @@ TerrainLevel::TerrainLevel(const RobotModel& robot, const TerrainConfig& config)
   support_threshold_ = config.support_fraction * robot.TotalMass() * 9.81 / robot.leg_count;
 }
 
-Vec6 TerrainLevel::Step(const SensorFrame& frame, const LegMask& legs, double dt,
-                        PostureCommand& command, LegMask& supporting,
-                        TerrainState& state) const noexcept {
+Vec6 TerrainLevel::Step(const SensorFrame& frame, double dt, PostureCommand& command,
+                        LegMask& supporting, TerrainState& state) const noexcept {
   const RobotModel& robot = robot_;
   const double descent = config_.descent_speed;
   for (int i = 0; i < robot.leg_count; ++i) {
-    if (!legs[i]) continue;
     const LegModel& leg = robot.legs[i];
     LegTerrainState& s = state.legs[i];
     // hysteresis: a supporting foot must lose half its threshold before it is lowered again,

@@ -25,10 +25,10 @@ class TerrainLevel {
  public:
   TerrainLevel(const RobotModel& robot, const TerrainConfig& config);
 
-  // One tick. `legs` marks the legs this level may position (not those a higher level is
-  // stepping). Returns the body bias it asks of the balances.
-  Vec6 Step(const SensorFrame& frame, const LegMask& legs, double dt, PostureCommand& command,
-            LegMask& supporting, TerrainState& state) const noexcept;
+  // One tick for every leg (a step of the movement level is one of this level's moves).
+  // Returns the body bias it asks of the balances.
+  Vec6 Step(const SensorFrame& frame, double dt, PostureCommand& command, LegMask& supporting,
+            TerrainState& state) const noexcept;
 
   const TerrainConfig& config() const { return config_; }
 

@@ -36,6 +36,7 @@ struct LegTerrainState {
   int skips = 0;             // skipping manoeuvres, since the start
   bool at_highest = false;   // a skip found the leg as high as it goes
   bool stepping = false;     // the move is a step of the movement level, until the foot is down
+  bool lifting = false;      // a move's foot still rising to its travel height
 };
 
 struct TerrainState {

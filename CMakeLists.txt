@@ -17,6 +17,7 @@ find_package(benchmark REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(mujoco REQUIRED)
 find_package(nlohmann_json REQUIRED)
+find_package(Threads REQUIRED)
 
 # One library per folder; the links below are the architecture's dependency graph.
 add_library(terrapod_model
@@ -51,6 +52,10 @@ add_library(terrapod_controller src/controller.cc)
 target_link_libraries(terrapod_controller PUBLIC terrapod_movement terrapod_terrain
   terrapod_posture terrapod_model)
 
+# The baseline the course measures terrapod against: a fixed periodic tripod gait.
+add_library(terrapod_baseline src/baseline/tripod_trajectory.cc src/baseline/fixed_tripod.cc)
+target_link_libraries(terrapod_baseline PUBLIC terrapod_model)
+
 add_library(terrapod_io src/io/input_error.cc src/io/input_file.cc src/io/yaml_reader.cc
   src/io/robot_file.cc
   src/io/scenario.cc src/io/scenario_file.cc src/io/gait_diagram.cc)
@@ -65,12 +70,16 @@ add_library(terrapod_sim
   sim/servo_model.cc
   sim/sensor_model.cc
   sim/run_metrics.cc
+  sim/scenario_controller.cc
   sim/scenario_runner.cc
+  sim/bench_runner.cc
+  sim/bench_report.cc
   sim/result_json.cc
   sim/tick_log.cc)
 target_include_directories(terrapod_sim PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(terrapod_sim PUBLIC terrapod_controller terrapod_io mujoco::mujoco
-  nlohmann_json::nlohmann_json)
+target_link_libraries(terrapod_sim PUBLIC terrapod_controller terrapod_baseline terrapod_io
+  mujoco::mujoco
+  nlohmann_json::nlohmann_json Threads::Threads)
 
 add_subdirectory(apps/terrapod)
 

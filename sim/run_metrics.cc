@@ -132,7 +132,8 @@ void MetricsRecorder::Record(const World& world, const ControllerState& state, d
   // Rule 1 and the margin are measured once the release is over: when the robot has settled;
   // a robot that walks off at once never settles, so with the movement level on, also
   // kSettleTime after its feet first all touched, or at kReleaseTimeout
-  const bool walking = scenario_.levels.movement;
+  const bool walking =
+      scenario_.levels.movement || scenario_.controller != ControllerKind::kTerrapod;
   const bool released = metrics_.settled_time ||
                         (walking && metrics_.all_feet_contact_time &&
                          t >= *metrics_.all_feet_contact_time + kSettleTime) ||

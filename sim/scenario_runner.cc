@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "sim/scenario_controller.h"
 #include "sim/sensor_model.h"
 #include "sim/servo_model.h"
 #include "sim/world.h"
@@ -39,21 +40,9 @@ DriveCommand CommandAt(const Scenario& scenario, double t) {
 
 }  // namespace
 
-ControllerConfig ConfigFor(const Scenario& scenario) {
-  ControllerConfig config;
-  config.levels = scenario.levels;
-  config.terrain = scenario.terrain_level;
-  return config;
-}
-
 RunResult RunScenario(const Scenario& scenario, const TickObserver& observer) {
   const RobotModel robot = LoadRobotFile(scenario.robot_file);
-  std::optional<Controller> controller;
-  try {
-    controller.emplace(robot, ConfigFor(scenario));
-  } catch (const std::invalid_argument& e) {
-    throw InputError(scenario.file, "levels", "levels this controller has", e.what());
-  }
+  const std::unique_ptr<ScenarioController> controller = MakeScenarioController(robot, scenario);
   World world(robot, scenario);
   ServoModel servos(world);
   SensorModel sensors(world, scenario.faults, scenario.seed);
@@ -101,6 +90,7 @@ RunResult RunScenario(const Scenario& scenario, const TickObserver& observer) {
   RunResult result;
   result.scenario = scenario.name;
   result.robot = robot.name;
+  result.controller = ToString(scenario.controller);
   result.seed = scenario.seed;
   result.metrics = recorder.Finish(t);
   result.perf.controller_step_us_median = Median(controller_us);

@@ -1,13 +1,14 @@
-// Runs one scenario: the controller drives the simulated robot exactly as it would drive a real
-// one (sensor frame in, joint targets out), at the scenario's control period, with the physics
-// stepping underneath; the metrics watch from outside. Stops at the goal, at a fall, when stuck,
-// or at the scenario's duration.
+// Runs one scenario: the controller it chose (sim/scenario_controller.h) drives the simulated robot
+// exactly as it would drive a real one (sensor frame in, joint targets out), at the scenario's
+// control period, with the physics stepping underneath; the metrics watch from outside. Stops at
+// the goal, at a fall, when stuck, or at the scenario's duration.
 #pragma once
 
 #include <functional>
 #include <string>
 
 #include "sim/run_metrics.h"
+#include "sim/scenario_controller.h"
 #include "terrapod/controller.h"
 #include "terrapod/io/scenario.h"
 
@@ -22,6 +23,7 @@ struct RunPerf {
 struct RunResult {
   std::string scenario;
   std::string robot;
+  std::string controller;  // terrapod or fixed-tripod
   std::uint64_t seed = 0;
   RunMetrics metrics;
   RunPerf perf;
@@ -41,8 +43,5 @@ using TickObserver = std::function<void(const TickView&)>;
 // Throws InputError for a scenario this robot cannot run (such as a level not built yet) and
 // SimError if the simulation fails.
 RunResult RunScenario(const Scenario& scenario, const TickObserver& observer = {});
-
-// The controller configuration a scenario asks for.
-ControllerConfig ConfigFor(const Scenario& scenario);
 
 }  // namespace terrapod::sim

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <mutex>
 #include <vector>
 
 namespace terrapod::sim {
@@ -35,7 +36,14 @@ World::World(const RobotModel& robot, const Scenario& scenario)
   const int index = mj_findFileVFS(vfs.get(), file);
   std::memcpy(vfs->filedata[index], mjcf_.data(), mjcf_.size());
   char error[1000] = "";
-  model_ = mj_loadXML(file, vfs.get(), error, sizeof error);
+  {
+    // MuJoCo 2.2's XML parser and compiler keep global state: one model at a time, so that
+    // worlds can be built on several threads (terrapod bench)
+    static std::mutex parse_mutex;
+    const std::lock_guard<std::mutex> lock(parse_mutex);
+    model_ = mj_loadXML(file, vfs.get(), error, sizeof error);
+    mju_user_warning = KeepWarning;  // the same handler for every world; its text per thread
+  }
   mj_deleteVFS(vfs.get());
   if (!model_) throw SimError(std::string("MuJoCo rejected the generated model: ") + error);
   data_ = mj_makeData(model_);
@@ -58,7 +66,6 @@ World::World(const RobotModel& robot, const Scenario& scenario)
     legs_[i].touch_adr = SensorAdr((leg + "_touch").c_str());
   }
   FillHeightField();
-  mju_user_warning = KeepWarning;
   mj_forward(model_, data_);
 }
 

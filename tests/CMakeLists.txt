@@ -17,9 +17,10 @@ terrapod_test(io_tests unit io/robot_file_test.cc io/scenario_file_test.cc
   io/gait_diagram_test.cc)
 terrapod_test(movement_tests unit movement/token_ring_test.cc)
 terrapod_test(controller_tests unit controller/controller_test.cc controller/allocation_test.cc)
-terrapod_test(sim_tests unit sim/terrain_map_test.cc sim/sim_unit_test.cc)
+terrapod_test(baseline_tests unit baseline/fixed_tripod_test.cc)
+terrapod_test(sim_tests unit sim/terrain_map_test.cc sim/sim_unit_test.cc sim/bench_report_test.cc)
 terrapod_test(scenario_tests scenario sim/scenario_run_test.cc sim/terrain_adaptation_test.cc
-  sim/walking_test.cc)
+  sim/walking_test.cc sim/fixed_tripod_walking_test.cc)
 
 # The command line: bad input is one line on stderr and exit status 2.
 set(bad ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad)
@@ -42,3 +43,18 @@ add_test(NAME cli.posture_rejects.bad-robot
   COMMAND ${expect} "nosuch" $<TARGET_FILE:terrapod> posture nosuch)
 set_tests_properties(cli.run_rejects.missing-file cli.run_rejects.unwritable-json
   cli.posture_rejects.bad-robot PROPERTIES LABELS scenario)
+
+# terrapod bench on a three-scenario course: the outputs exist and agree, whatever the job count.
+add_test(NAME cli.bench.mini_course
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/bench_check.sh $<TARGET_FILE:terrapod>
+  ${CMAKE_CURRENT_SOURCE_DIR}/cli/mini-course ${CMAKE_CURRENT_BINARY_DIR}/bench-check)
+add_test(NAME cli.bench_rejects.unknown-controller
+  COMMAND ${expect} "fixed-tripod" $<TARGET_FILE:terrapod> bench ${CMAKE_CURRENT_SOURCE_DIR}/cli/mini-course
+  --controller wave --out ${CMAKE_CURRENT_BINARY_DIR}/bench-bad)
+add_test(NAME cli.bench_rejects.missing-dir
+  COMMAND ${expect} "no-such-course" $<TARGET_FILE:terrapod> bench no-such-course)
+add_test(NAME cli.bench_rejects.bad-scenario
+  COMMAND ${expect} "missing-robot.yaml" $<TARGET_FILE:terrapod> bench ${bad} --quiet
+  --out ${CMAKE_CURRENT_BINARY_DIR}/bench-bad)
+set_tests_properties(cli.bench.mini_course cli.bench_rejects.unknown-controller
+  cli.bench_rejects.missing-dir cli.bench_rejects.bad-scenario PROPERTIES LABELS scenario)

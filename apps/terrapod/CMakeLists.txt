@@ -1,2 +1,3 @@
-add_executable(terrapod main.cc posture_command.cc robot_command.cc run_command.cc gait_command.cc)
+add_executable(terrapod main.cc posture_command.cc robot_command.cc run_command.cc gait_command.cc
+  bench_command.cc)
 target_link_libraries(terrapod PRIVATE terrapod_sim terrapod_io terrapod_controller CLI11::CLI11)

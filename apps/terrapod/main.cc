@@ -12,6 +12,7 @@ int main(int argc, char** argv) {
   terrapod::cli::AddPostureCommand(app);
   terrapod::cli::AddRunCommand(app);
   terrapod::cli::AddGaitCommand(app);
+  terrapod::cli::AddBenchCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -10,5 +10,6 @@ void AddRobotCommand(CLI::App& app);
 void AddPostureCommand(CLI::App& app);
 void AddRunCommand(CLI::App& app);
 void AddGaitCommand(CLI::App& app);
+void AddBenchCommand(CLI::App& app);
 
 }  // namespace terrapod::cli

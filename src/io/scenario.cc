@@ -30,4 +30,21 @@ const char* ToString(TerrainFeature::Type type) {
   return "unknown";
 }
 
+const char* ToString(ControllerKind kind) {
+  switch (kind) {
+    case ControllerKind::kTerrapod:
+      return "terrapod";
+    case ControllerKind::kFixedTripod:
+      return "fixed-tripod";
+  }
+  return "unknown";
+}
+
+std::optional<ControllerKind> ControllerKindNamed(const std::string& name) {
+  for (ControllerKind kind : kControllerKinds) {
+    if (name == ToString(kind)) return kind;
+  }
+  return std::nullopt;
+}
+
 }  // namespace terrapod

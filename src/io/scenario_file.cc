@@ -79,6 +79,11 @@ constexpr Range kCell{.lo = 0.005, .hi = 1};
 constexpr Range kRise{.lo = -0.5, .hi = 0.5, .nonzero = true};
 constexpr Range kRun{.lo = 0, .hi = 2, .open_lo = true};
 constexpr Range kSink{.lo = 0, .hi = 0.5, .open_lo = true};
+constexpr Range kStroke{.lo = 0, .hi = 0.5};
+constexpr Range kStepLift{.lo = 0, .hi = 0.3, .open_lo = true};
+constexpr Range kPeriod{.lo = 0.05, .hi = 60};
+constexpr Range kDuty{.lo = 0.5, .hi = 1, .open_hi = true};
+constexpr int kMaxDifficulty = 5;
 
 double Checked(const YamlReader& value, const Range& range, const std::string& unit) {
   const double v = value.AsDouble();
@@ -375,13 +380,37 @@ TerrainConfig ReadTerrainLevel(const YamlReader& map) {
   return config;
 }
 
+// the controller, and the baseline's gait
+ControllerKind ReadController(const YamlReader& value) {
+  const std::string name = value.AsString();
+  if (auto kind = ControllerKindNamed(name)) return *kind;
+  std::string known;
+  for (ControllerKind kind : kControllerKinds)
+    known += (known.empty() ? "" : " or ") + std::string(ToString(kind));
+  value.Fail(known);
+}
+
+FixedTripodConfig ReadFixedTripod(const YamlReader& map) {
+  map.ExpectKeys({"stroke", "step_height", "period", "duty", "levelling"});
+  FixedTripodConfig config;
+  if (map["stroke"].present()) config.stroke = Checked(map["stroke"], kStroke, "m");
+  if (map["step_height"].present()) {
+    config.step_height = Checked(map["step_height"], kStepLift, "m");
+  }
+  if (map["period"].present()) config.period = Checked(map["period"], kPeriod, "s");
+  config.duty = Checked(map, "duty", kDuty, "", config.duty);
+  config.levelling = map.BoolOr("levelling", config.levelling);
+  return config;
+}
+
 }  // namespace
 
 Scenario ParseScenarioYaml(const std::string& text, const std::string& file_name,
                            const std::string& base_dir) {
   const YamlReader root = YamlReader::Parse(text, file_name);
   root.ExpectKeys({"name", "robot", "duration", "seed", "start", "levels", "terrain", "commands",
-                   "faults", "goal", "physics", "terrain_level", "leg_moves"});
+                   "faults", "goal", "physics", "terrain_level", "leg_moves", "controller",
+                   "fixed_tripod", "difficulty"});
   Scenario scenario;
   scenario.file = file_name;
   const YamlReader name = root["name"];
@@ -412,6 +441,17 @@ Scenario ParseScenarioYaml(const std::string& text, const std::string& file_name
   }
   if (root["leg_moves"].present()) {
     scenario.leg_moves = ReadLegMoves(root["leg_moves"], kMaxLegs);
+  }
+  if (root["controller"].present()) scenario.controller = ReadController(root["controller"]);
+  if (root["fixed_tripod"].present()) {
+    scenario.fixed_tripod = ReadFixedTripod(root["fixed_tripod"]);
+  }
+  const YamlReader difficulty = root["difficulty"];
+  if (difficulty.present()) {
+    scenario.difficulty = difficulty.AsInt();
+    if (*scenario.difficulty < 1 || *scenario.difficulty > kMaxDifficulty) {
+      difficulty.Fail("a whole number in [1, " + std::to_string(kMaxDifficulty) + "]");
+    }
   }
   return scenario;
 }

@@ -526,5 +526,42 @@ TEST(ScenarioFileRejects, AFileThatCannotBeOpened) {
   }
 }
 
+// the controller and the course keys
+
+TEST(ScenarioFile, TheControllerIsTerrapodUnlessTheFixedTripodIsChosen) {
+  const Scenario plain = Parse(kMinimal);
+  EXPECT_EQ(plain.controller, ControllerKind::kTerrapod);
+  EXPECT_FALSE(plain.difficulty);
+  EXPECT_FALSE(plain.fixed_tripod.stroke || plain.fixed_tripod.period);
+  const Scenario s = Parse(kMinimal +
+                           "controller: fixed-tripod\ndifficulty: 3\n"
+                           "fixed_tripod: {stroke: 0.05, step_height: 0.03, period: 0.8, "
+                           "duty: 0.6, levelling: false}\n");
+  EXPECT_EQ(s.controller, ControllerKind::kFixedTripod);
+  EXPECT_EQ(*s.difficulty, 3);
+  EXPECT_EQ(*s.fixed_tripod.stroke, 0.05);
+  EXPECT_EQ(*s.fixed_tripod.step_height, 0.03);
+  EXPECT_EQ(*s.fixed_tripod.period, 0.8);
+  EXPECT_EQ(s.fixed_tripod.duty, 0.6);
+  EXPECT_FALSE(s.fixed_tripod.levelling);
+  EXPECT_EQ(ControllerKindNamed("fixed-tripod"), ControllerKind::kFixedTripod);
+  EXPECT_FALSE(ControllerKindNamed("wave"));
+}
+
+TEST(ScenarioFileRejects, AnUnknownControllerOrBadGaitOrDifficulty) {
+  EXPECT_TRUE(RejectsAt(kMinimal + "controller: wave\n", 3, "controller"));
+  EXPECT_NE(RejectionOf(kMinimal + "controller: wave\n").find("terrapod or fixed-tripod"),
+            std::string::npos);
+  EXPECT_TRUE(RejectsAt(kMinimal + "fixed_tripod: {duty: 0.4}\n", 3, "fixed_tripod.duty"));
+  EXPECT_TRUE(RejectsAt(kMinimal + "fixed_tripod: {stroke: -0.1}\n", 3, "fixed_tripod.stroke"));
+  EXPECT_TRUE(RejectsAt(kMinimal + "fixed_tripod: {period: 0}\n", 3, "fixed_tripod.period"));
+  EXPECT_TRUE(
+      RejectsAt(kMinimal + "fixed_tripod: {step_height: 0}\n", 3, "fixed_tripod.step_height"));
+  EXPECT_TRUE(RejectsAt(kMinimal + "fixed_tripod: {speed: 1}\n", 3, "fixed_tripod.speed"));
+  EXPECT_TRUE(RejectsAt(kMinimal + "difficulty: 0\n", 3, "difficulty"));
+  EXPECT_TRUE(RejectsAt(kMinimal + "difficulty: 6\n", 3, "difficulty"));
+  EXPECT_TRUE(RejectsAt(kMinimal + "difficulty: 2.5\n", 3, "difficulty"));
+}
+
 }  // namespace
 }  // namespace terrapod

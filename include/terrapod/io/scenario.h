@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "terrapod/baseline/fixed_tripod.h"
 #include "terrapod/controller.h"
 
 namespace terrapod {
@@ -89,6 +90,11 @@ struct PhysicsSettings {
   double terrain_resolution = 0.02;  // m, grid step of the terrain height field
 };
 
+// Which controller drives the robot: terrapod (this project's) or the baseline fixed tripod.
+enum class ControllerKind { kTerrapod, kFixedTripod };
+inline constexpr ControllerKind kControllerKinds[] = {ControllerKind::kTerrapod,
+                                                      ControllerKind::kFixedTripod};
+
 struct Scenario {
   std::string name;
   std::string file;        // where it was read from ("" for scenarios built in code)
@@ -104,8 +110,15 @@ struct Scenario {
   PhysicsSettings physics;
   TerrainConfig terrain_level;     // which terrain mechanisms run (when the terrain level does)
   std::vector<LegMove> leg_moves;  // sorted by t
+  ControllerKind controller = ControllerKind::kTerrapod;
+  FixedTripodConfig fixed_tripod;  // the baseline's gait, when it is the controller
+  std::optional<int> difficulty;   // 1 (easy) to 5 (hard): the grade in a course family
 };
 
 const char* ToString(TerrainFeature::Type type);
+// The name a scenario file uses: "terrapod" or "fixed-tripod".
+const char* ToString(ControllerKind kind);
+// The controller of that name, or nullopt.
+std::optional<ControllerKind> ControllerKindNamed(const std::string& name);
 
 }  // namespace terrapod

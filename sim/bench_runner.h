@@ -1,0 +1,49 @@
+// The benchmark course runner (terrapod bench): every scenario file under a folder, run once per
+// controller, on a pool of worker threads. Each run owns its world, sensors and controller, and
+// every random draw comes from its scenario's seed, so a run's result does not depend on the
+// number of workers or on the order in which they finish.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "sim/scenario_runner.h"
+#include "terrapod/io/scenario.h"
+
+namespace terrapod::sim {
+
+// One run of the course: a scenario under one controller.
+struct BenchCase {
+  std::string file;          // the scenario file, relative to the course folder
+  std::string family;        // the first folder under the course folder ("-" at its top)
+  int difficulty = 0;        // the scenario's difficulty, 0 when it gives none
+  std::string robot;         // the robot's name
+  double body_length = 0.0;  // m, of the scenario's robot (speeds in body lengths per second)
+  Scenario scenario;         // with `controller` set to the one this case runs
+};
+
+struct BenchRun {
+  BenchCase bench_case;
+  RunResult result;
+  std::string error;       // a simulation failure (the run counts as failed), empty if none
+  double wall_time = 0.0;  // s
+};
+
+// The .yaml files under `dir`, at any depth, in lexicographic order of their paths. Throws
+// InputError if `dir` is not a folder or holds no scenario.
+std::vector<std::string> FindScenarioFiles(const std::string& dir);
+
+// Every scenario under `dir` for each controller: all files are loaded and checked (InputError)
+// before anything runs. Cases are ordered by file, then controller.
+std::vector<BenchCase> PlanBench(const std::string& dir,
+                                 const std::vector<ControllerKind>& controllers);
+
+// Called on the calling thread's behalf (under a lock) as each run ends.
+using BenchProgress = std::function<void(int done, int total, const BenchRun& run)>;
+
+// Runs every case on `jobs` worker threads; results in the order of `cases`.
+std::vector<BenchRun> RunBench(const std::vector<BenchCase>& cases, int jobs,
+                               const BenchProgress& progress = {});
+
+}  // namespace terrapod::sim

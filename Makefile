@@ -3,7 +3,7 @@ BUILD ?= build
 RELEASE ?= build-release
 JOBS ?= $(shell nproc)
 
-.PHONY: all deps configure build test bench demo format clean
+.PHONY: all deps configure build test bench course tune-baseline demo format clean
 
 all: build
 
@@ -29,6 +29,15 @@ bench: deps $(RELEASE)/build.ninja
 	@for b in $(RELEASE)/bench/*_bench; do \
 	  echo "== $$b"; $$b --benchmark_repetitions=5 --benchmark_report_aggregates_only=true || exit 1; \
 	done
+
+# The benchmark course (docs/course.md): every scenario of scenarios/course for both controllers.
+course: build
+	$(BUILD)/apps/terrapod/terrapod bench scenarios/course --jobs $(JOBS) --out out/course
+
+# The baseline's tuning sweep on flat ground (docs/baseline.md).
+tune-baseline: configure
+	cmake --build $(BUILD) -j $(JOBS) --target tune_fixed_tripod
+	$(BUILD)/bench/tune_fixed_tripod $(JOBS)
 
 demo: build
 	@mkdir -p out/demo

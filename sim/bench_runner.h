@@ -39,10 +39,12 @@ std::vector<std::string> FindScenarioFiles(const std::string& dir);
 std::vector<BenchCase> PlanBench(const std::string& dir,
                                  const std::vector<ControllerKind>& controllers);
 
-// Called on the calling thread's behalf (under a lock) as each run ends.
+// Called as each run ends, by the worker that ran it, under a lock (one call at a time).
 using BenchProgress = std::function<void(int done, int total, const BenchRun& run)>;
 
-// Runs every case on `jobs` worker threads; results in the order of `cases`.
+// Runs every case on `jobs` worker threads (the calling thread is one); results in the order of
+// `cases`. A simulation failure is recorded in its run; any other exception (such as an
+// InputError for levels the controller does not have) stops the bench and is rethrown.
 std::vector<BenchRun> RunBench(const std::vector<BenchCase>& cases, int jobs,
                                const BenchProgress& progress = {});
 

@@ -8,6 +8,7 @@
 #include <random>
 
 #include "posture/posture_test_support.h"
+#include "terrapod/baseline/fixed_tripod.h"
 #include "terrapod/controller.h"
 
 // GCC cannot see that the replaced operator new below is malloc-based, and warns on the pairs.
@@ -50,6 +51,21 @@ TEST_P(StepAllocations, StepNeverAllocates) {
   sink[0] = 1;
   delete[] probe;
   EXPECT_GT(g_allocations.load() - before, 0);
+}
+
+// The baseline has the same real-time contract.
+TEST_P(StepAllocations, FixedTripodStepNeverAllocates) {
+  const RobotModel robot = testing::ShippedRobot(GetParam());
+  FixedTripod tripod(robot, FixedTripodConfig{});
+  SensorFrame frame;
+  frame.leg_count = robot.leg_count;
+  frame.has_pitch = frame.has_roll = true;
+  const long before = g_allocations.load();
+  for (int tick = 0; tick < 2000; ++tick) {
+    frame.pitch = 0.1 * std::sin(tick * 0.01);
+    frame.q = tripod.Step(frame, DriveCommand{1.0, tick > 1000 ? 0.5 : 0.0}, 0.01).q;
+  }
+  EXPECT_EQ(g_allocations.load() - before, 0);
 }
 
 INSTANTIATE_TEST_SUITE_P(ShippedRobots, StepAllocations,

@@ -3,7 +3,7 @@
 name: flat-genghis2
 robot: genghis2
 difficulty: 1
-duration: 60
+duration: 120
 seed: 1
 levels: {posture: true, terrain: true, movement: true, drive: false}
 commands:

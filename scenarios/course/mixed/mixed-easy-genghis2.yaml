@@ -3,7 +3,7 @@
 name: mixed-easy-genghis2
 robot: genghis2
 difficulty: 2
-duration: 60
+duration: 120
 seed: 3
 levels: {posture: true, terrain: true, movement: true, drive: false}
 terrain:

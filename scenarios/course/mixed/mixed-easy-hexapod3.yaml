@@ -3,7 +3,7 @@
 name: mixed-easy-hexapod3
 robot: hexapod3
 difficulty: 2
-duration: 60
+duration: 120
 seed: 3
 levels: {posture: true, terrain: true, movement: true, drive: false}
 terrain:

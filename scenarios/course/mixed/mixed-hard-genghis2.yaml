@@ -3,7 +3,7 @@
 name: mixed-hard-genghis2
 robot: genghis2
 difficulty: 5
-duration: 60
+duration: 120
 seed: 5
 levels: {posture: true, terrain: true, movement: true, drive: false}
 terrain:

@@ -3,7 +3,7 @@
 name: rough-3cm-seed2-hexapod3
 robot: hexapod3
 difficulty: 3
-duration: 60
+duration: 120
 seed: 2
 levels: {posture: true, terrain: true, movement: true, drive: false}
 terrain:

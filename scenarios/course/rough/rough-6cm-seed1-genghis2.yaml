@@ -3,7 +3,7 @@
 name: rough-6cm-seed1-genghis2
 robot: genghis2
 difficulty: 5
-duration: 60
+duration: 120
 seed: 1
 levels: {posture: true, terrain: true, movement: true, drive: false}
 terrain:

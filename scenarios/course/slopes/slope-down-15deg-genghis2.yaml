@@ -3,7 +3,7 @@
 name: slope-down-15deg-genghis2
 robot: genghis2
 difficulty: 3
-duration: 60
+duration: 120
 seed: 1
 levels: {posture: true, terrain: true, movement: true, drive: false}
 terrain:

@@ -3,7 +3,7 @@
 name: slope-up-5deg-hexapod3
 robot: hexapod3
 difficulty: 1
-duration: 60
+duration: 120
 seed: 1
 levels: {posture: true, terrain: true, movement: true, drive: false}
 terrain:

@@ -18,7 +18,8 @@ terrapod_test(io_tests unit io/robot_file_test.cc io/scenario_file_test.cc
 terrapod_test(movement_tests unit movement/token_ring_test.cc)
 terrapod_test(controller_tests unit controller/controller_test.cc controller/allocation_test.cc)
 terrapod_test(baseline_tests unit baseline/fixed_tripod_test.cc)
-terrapod_test(sim_tests unit sim/terrain_map_test.cc sim/sim_unit_test.cc sim/bench_report_test.cc)
+terrapod_test(sim_tests unit sim/terrain_map_test.cc sim/sim_unit_test.cc sim/bench_report_test.cc
+  sim/bench_runner_test.cc)
 terrapod_test(scenario_tests scenario sim/scenario_run_test.cc sim/terrain_adaptation_test.cc
   sim/walking_test.cc sim/fixed_tripod_walking_test.cc)
 

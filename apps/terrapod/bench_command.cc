@@ -126,7 +126,7 @@ void AddBenchCommand(CLI::App& app) {
   cmd->add_option("--controller", o->controllers,
                   "terrapod or fixed-tripod; repeat for both (the default)");
   cmd->add_option("--jobs,-j", o->jobs, "Runs in parallel (default: the machine's cores)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::Range(0, 256));
   cmd->add_option("--out", o->out, "Folder for results.json, results.csv and the SVG chart")
       ->capture_default_str();
   cmd->add_flag("--quiet", o->quiet, "Print nothing but errors");

@@ -1,0 +1,40 @@
+// What the bench plans from a course folder: every file, for every controller, with its family
+// (first folder) and difficulty; bad folders are bad input.
+#include "sim/bench_runner.h"
+
+#include <gtest/gtest.h>
+
+#include "terrapod/io/input_error.h"
+
+namespace terrapod::sim {
+namespace {
+
+const std::string kMiniCourse = std::string(TERRAPOD_SOURCE_DIR) + "/tests/cli/mini-course";
+
+TEST(BenchRunner, PlansEveryFileForEveryControllerWithItsFamilyAndDifficulty) {
+  const std::vector<BenchCase> cases =
+      PlanBench(kMiniCourse, {ControllerKind::kTerrapod, ControllerKind::kFixedTripod});
+  ASSERT_EQ(cases.size(), 6u);
+  EXPECT_EQ(cases[0].file, "flat/flat-genghis2.yaml");
+  EXPECT_EQ(cases[0].scenario.controller, ControllerKind::kTerrapod);
+  EXPECT_EQ(cases[1].file, "flat/flat-genghis2.yaml");
+  EXPECT_EQ(cases[1].scenario.controller, ControllerKind::kFixedTripod);
+  EXPECT_EQ(cases[0].family, "flat");
+  EXPECT_EQ(cases[0].difficulty, 1);
+  EXPECT_EQ(cases[0].robot, "genghis2");
+  EXPECT_DOUBLE_EQ(cases[0].body_length, 0.40);
+  EXPECT_EQ(cases[4].file, "steps/step-up-hexapod3.yaml");
+  EXPECT_EQ(cases[4].family, "steps");
+  EXPECT_EQ(cases[4].difficulty, 2);
+  EXPECT_DOUBLE_EQ(cases[4].body_length, 0.24);
+  // one controller only
+  EXPECT_EQ(PlanBench(kMiniCourse, {ControllerKind::kFixedTripod}).size(), 3u);
+}
+
+TEST(BenchRunner, AMissingOrEmptyFolderIsBadInput) {
+  EXPECT_THROW(FindScenarioFiles("/no/such/course"), InputError);
+  EXPECT_THROW(FindScenarioFiles(std::string(TERRAPOD_SOURCE_DIR) + "/docs"), InputError);
+}
+
+}  // namespace
+}  // namespace terrapod::sim

@@ -130,8 +130,9 @@ void MetricsRecorder::Record(const World& world, const ControllerState& state, d
     all_down_since_ = -1.0;
   }
   // Rule 1 and the margin are measured once the release is over: when the robot has settled;
-  // a robot that walks off at once never settles, so with the movement level on, also
-  // kSettleTime after its feet first all touched, or at kReleaseTimeout
+  // a robot that walks off at once never settles, so with the movement level on (or the fixed
+  // tripod, which always walks), also kSettleTime after its feet first all touched, or at
+  // kReleaseTimeout
   const bool walking =
       scenario_.levels.movement || scenario_.controller != ControllerKind::kTerrapod;
   const bool released = metrics_.settled_time ||

@@ -37,8 +37,8 @@ World::World(const RobotModel& robot, const Scenario& scenario)
   std::memcpy(vfs->filedata[index], mjcf_.data(), mjcf_.size());
   char error[1000] = "";
   {
-    // MuJoCo 2.2's XML parser and compiler keep global state: one model at a time, so that
-    // worlds can be built on several threads (terrapod bench)
+    // MuJoCo 2.2 does not document its loader as thread-safe (it keeps global loader state):
+    // one model at a time, so that worlds can be built on several threads (terrapod bench)
     static std::mutex parse_mutex;
     const std::lock_guard<std::mutex> lock(parse_mutex);
     model_ = mj_loadXML(file, vfs.get(), error, sizeof error);

@@ -49,6 +49,7 @@ std::vector<BenchCase> PlanBench(const std::string& dir,
     for (ControllerKind controller : controllers) {
       c.scenario = scenario;
       c.scenario.controller = controller;
+      MakeScenarioController(robot, c.scenario);  // throws now for what it cannot run
       cases.push_back(c);
     }
   }

@@ -34,8 +34,9 @@ struct BenchRun {
 // InputError if `dir` is not a folder or holds no scenario.
 std::vector<std::string> FindScenarioFiles(const std::string& dir);
 
-// Every scenario under `dir` for each controller: all files are loaded and checked (InputError)
-// before anything runs. Cases are ordered by file, then controller.
+// Every scenario under `dir` for each controller: all files are loaded and checked, and each
+// controller is built once for its scenario (InputError), before anything runs. Cases are
+// ordered by file, then controller.
 std::vector<BenchCase> PlanBench(const std::string& dir,
                                  const std::vector<ControllerKind>& controllers);
 

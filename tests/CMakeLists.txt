@@ -55,7 +55,11 @@ add_test(NAME cli.bench_rejects.unknown-controller
 add_test(NAME cli.bench_rejects.missing-dir
   COMMAND ${expect} "no-such-course" $<TARGET_FILE:terrapod> bench no-such-course)
 add_test(NAME cli.bench_rejects.bad-scenario
-  COMMAND ${expect} "missing-robot.yaml" $<TARGET_FILE:terrapod> bench ${bad} --quiet
+  COMMAND ${expect} "level-not-built.yaml: levels" $<TARGET_FILE:terrapod> bench ${bad} --quiet
   --out ${CMAKE_CURRENT_BINARY_DIR}/bench-bad)
+add_test(NAME cli.bench_rejects.unloadable
+  COMMAND ${expect} "unknown-key.yaml:4: gravity" $<TARGET_FILE:terrapod> bench
+  ${CMAKE_CURRENT_SOURCE_DIR}/cli/bench-bad --out ${CMAKE_CURRENT_BINARY_DIR}/bench-bad)
 set_tests_properties(cli.bench.mini_course cli.bench_rejects.unknown-controller
+  cli.bench_rejects.unloadable
   cli.bench_rejects.missing-dir cli.bench_rejects.bad-scenario PROPERTIES LABELS scenario)

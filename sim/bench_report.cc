@@ -35,6 +35,7 @@ BenchSummary Summary(const std::vector<const BenchRun*>& runs, const std::string
   s.family = family;
   s.controller = controller;
   double speed = 0.0, speed_bl = 0.0;
+  std::vector<double> margins;
   for (const BenchRun* run : runs) {
     const RunMetrics& m = run->result.metrics;
     ++s.runs;
@@ -47,6 +48,7 @@ BenchSummary Summary(const std::vector<const BenchRun*>& runs, const std::string
       // -infinity when, at some tick, no foot touched the ground
       if (m.min_stability_margin) {
         s.least_margin = std::min(s.least_margin.value_or(INFINITY), *m.min_stability_margin);
+        margins.push_back(*m.min_stability_margin);
       }
     } else if (m.fell) {
       ++s.falls;
@@ -59,6 +61,11 @@ BenchSummary Summary(const std::vector<const BenchRun*>& runs, const std::string
   if (s.successes > 0) {
     s.mean_speed = speed / s.successes;
     s.mean_speed_bl = speed_bl / s.successes;
+  }
+  if (!margins.empty()) {
+    std::sort(margins.begin(), margins.end());
+    const std::size_t n = margins.size();
+    s.median_margin = n % 2 ? margins[n / 2] : (margins[n / 2 - 1] + margins[n / 2]) / 2;
   }
   return s;
 }
@@ -106,16 +113,17 @@ std::vector<BenchSummary> Summarize(const std::vector<BenchRun>& runs) {
 std::string SummaryTable(const std::vector<BenchSummary>& summaries) {
   std::string text;
   char line[256];
-  std::snprintf(line, sizeof line, "%-14s %-13s %5s %8s %7s %6s %6s %6s %8s %6s %11s\n", "family",
-                "controller", "runs", "success", "cm/s", "BL/s", "falls", "stuck", "timeout",
-                "error", "margin mm");
+  std::snprintf(line, sizeof line, "%-14s %-13s %5s %8s %7s %6s %6s %6s %8s %6s %8s %8s\n",
+                "family", "controller", "runs", "success", "cm/s", "BL/s", "falls", "stuck",
+                "timeout", "error", "least mm", "median");
   text += line;
   for (const BenchSummary& s : summaries) {
-    std::snprintf(line, sizeof line, "%-14s %-13s %5d %7.0f%% %7s %6s %6d %6d %8d %6d %11s\n",
+    std::snprintf(line, sizeof line, "%-14s %-13s %5d %7.0f%% %7s %6s %6d %6d %8d %6d %8s %8s\n",
                   s.family.c_str(), s.controller.c_str(), s.runs, 100.0 * s.success_rate(),
                   OrDash(s.mean_speed, "%.2f", 100.0).c_str(),
                   OrDash(s.mean_speed_bl, "%.3f", 1.0).c_str(), s.falls, s.stuck, s.timeouts,
-                  s.errors, OrDash(s.least_margin, "%.1f", 1000.0).c_str());
+                  s.errors, OrDash(s.least_margin, "%.1f", 1000.0).c_str(),
+                  OrDash(s.median_margin, "%.1f", 1000.0).c_str());
     text += line;
   }
   return text;
@@ -160,18 +168,20 @@ nlohmann::json BenchJson(const std::vector<BenchRun>& runs,
   }
   out["summary"] = nlohmann::json::array();
   for (const BenchSummary& s : summaries) {
-    out["summary"].push_back({{"family", s.family},
-                              {"controller", s.controller},
-                              {"runs", s.runs},
-                              {"successes", s.successes},
-                              {"success_rate", s.success_rate()},
-                              {"falls", s.falls},
-                              {"stuck", s.stuck},
-                              {"timeouts", s.timeouts},
-                              {"errors", s.errors},
-                              {"mean_speed_on_success", OrNull(s.mean_speed)},
-                              {"mean_speed_on_success_bl_s", OrNull(s.mean_speed_bl)},
-                              {"least_stability_margin_on_success", OrNull(s.least_margin)}});
+    out["summary"].push_back(
+        {{"family", s.family},
+         {"controller", s.controller},
+         {"runs", s.runs},
+         {"successes", s.successes},
+         {"success_rate", s.success_rate()},
+         {"falls", s.falls},
+         {"stuck", s.stuck},
+         {"timeouts", s.timeouts},
+         {"errors", s.errors},
+         {"mean_speed_on_success", OrNull(s.mean_speed)},
+         {"mean_speed_on_success_bl_s", OrNull(s.mean_speed_bl)},
+         {"least_stability_margin_on_success", OrNull(s.least_margin)},
+         {"median_least_stability_margin_on_success", OrNull(s.median_margin)}});
   }
   return out;
 }

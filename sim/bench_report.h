@@ -1,7 +1,7 @@
 // What terrapod bench reports from the runs of a course: a summary per terrain family and
-// controller (success rate, mean speed on success, falls, stuck, timeouts, least stability
-// margin), the table of it, results.json and results.csv, and an SVG chart of the success rate
-// by difficulty with one line per controller. Pure functions of the runs: the same runs give
+// controller (success rate, mean speed on success, falls, stuck, timeouts, least and median
+// stability margin), the table of it, results.json and results.csv, and an SVG chart of the success
+// rate by difficulty with one line per controller. Pure functions of the runs: the same runs give
 // the same text, byte for byte (wall times appear only in the JSON's timing fields).
 #pragma once
 
@@ -26,6 +26,9 @@ struct BenchSummary {
   std::optional<double> mean_speed;     // m/s, over the successful runs
   std::optional<double> mean_speed_bl;  // body lengths per second, over the successful runs
   std::optional<double> least_margin;   // m, the least stability margin of any successful run
+  // m, the median over the successful runs of each run's least margin: one bad tick in one
+  // run (-infinity when no foot touched) decides least_margin, not this
+  std::optional<double> median_margin;
   double success_rate() const { return runs > 0 ? static_cast<double>(successes) / runs : 0.0; }
 };
 

@@ -79,6 +79,8 @@ TEST(BenchReport, SummariesCountEachOutcomeOnceAndAverageSuccessesOnly) {
   EXPECT_EQ(a.successes, 2);
   EXPECT_NEAR(*a.mean_speed, 0.075, 1e-12);
   EXPECT_NEAR(*a.least_margin, 0.01, 1e-12);
+  EXPECT_NEAR(*a.median_margin, 0.0125, 1e-12);  // of 0.01 and 0.015
+  EXPECT_NEAR(*t.median_margin, 0.02, 1e-12);
 }
 
 TEST(BenchReport, AFamilyWithoutSuccessHasNoSpeed) {
@@ -86,6 +88,7 @@ TEST(BenchReport, AFamilyWithoutSuccessHasNoSpeed) {
       Summarize({MakeRun("holes", 3, "terrapod", Outcome::kFell)});
   EXPECT_FALSE(all[0].mean_speed);
   EXPECT_FALSE(all[0].least_margin);
+  EXPECT_FALSE(all[0].median_margin);
   EXPECT_NE(SummaryTable(all).find("holes"), std::string::npos);
 }
 

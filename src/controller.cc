@@ -88,8 +88,16 @@ JointTargets Controller::Step(const SensorFrame& frame, const DriveCommand& comm
     for (int i = 0; i < robot_.leg_count; ++i) state_.phase[i] = PhaseOf(state_.terrain.legs[i]);
   }
   if (config_.levels.posture && dt > 0.0) {
+    // a stepping foot above the height it left the ground from tells nothing of the ground: its
+    // height does not count until it comes lower (then the legs' rivalry is the paper's)
+    LegMask height_free{};
+    for (int i = 0; i < robot_.leg_count; ++i) {
+      const LegTerrainState& s = state_.terrain.legs[i];
+      height_free[i] = s.stepping && !state_.supporting[i] &&
+                       state_.command.feet.p_BF[i].z() > s.shift_start_z;
+    }
     state_.last_balance =
-        balances_.Step(state_.command, state_.posture_bias, state_.supporting, dt);
+        balances_.Step(state_.command, state_.posture_bias, state_.supporting, dt, height_free);
   }
   state_.distance_to_reference = Distance(state_.command.feet, balances_.reference());
 

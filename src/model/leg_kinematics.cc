@@ -99,6 +99,27 @@ Eigen::Matrix3d FootJacobian(const LegModel& leg, const JointAngles& q) {
   return R_BL * J_L;
 }
 
+JointAngles LegWeightTorques(const LegModel& leg, const JointAngles& q) {
+  // tau_j = g sum_k m_k dz_k/dq_j over the links k the pitch joint j carries; the yaw joint
+  // turns about the vertical and carries no weight
+  constexpr double kGravity = 9.81;
+  JointAngles tau{};
+  double theta[kMaxJointsPerLeg] = {0.0, 0.0, 0.0};
+  double cumulative = 0.0;
+  for (int j = 1; j < leg.joint_count; ++j) theta[j] = (cumulative += Theta(leg, q, j));
+  for (int j = 1; j < leg.joint_count; ++j) {
+    double dh_dtheta = 0.0;  // of all carried masses, summed
+    for (int k = j; k < leg.joint_count; ++k) {
+      // link k's centre: down the links between joint j and it, then half of it
+      double lever = 0.5 * leg.links[k].length * std::cos(theta[k]);
+      for (int m = j; m < k; ++m) lever += leg.links[m].length * std::cos(theta[m]);
+      dh_dtheta -= leg.links[k].inertial.mass * lever;
+    }
+    tau[j] = kGravity * dh_dtheta * leg.joints[j].axis.y();
+  }
+  return tau;
+}
+
 bool ClampToJointLimits(const LegModel& leg, JointAngles& q) {
   bool clamped = false;
   for (int j = 0; j < leg.joint_count; ++j) {

@@ -45,7 +45,12 @@ void MovementLevel::Step(const DriveCommand& command, const Posture& feet, Movem
   }
 
   std::array<bool, kMaxLegs> on_ground{};
-  for (int i = 0; i < n; ++i) on_ground[i] = terrain.legs[i].mode == LegTerrainMode::kSupport;
+  // on the ground: supporting, and read as loaded (not merely not known to be off the ground,
+  // as every leg is before the robot has landed)
+  for (int i = 0; i < n; ++i) {
+    on_ground[i] = terrain.legs[i].mode == LegTerrainMode::kSupport &&
+                   terrain.legs[i].support == Support::kLoaded;
+  }
   for (int i = 0; i < n; ++i) {
     if (!on_ground[i] || !state.ring.MayStep(i, on_ground)) continue;
     const double stroke = StrokeOf(i, command);

@@ -35,28 +35,32 @@ Balances::Balances(const RobotModel& robot, const BalanceConfig& config)
   }
 }
 
-Vec6 Balances::Gradient(const PostureCommand& command, const Vec6& bias) const noexcept {
+Vec6 Balances::Gradient(const PostureCommand& command, const Vec6& bias,
+                        const LegMask& height_free) const noexcept {
   // The bias displaces the target (the paper: "a displacement of the target position"): the
   // reference posture is moved by the inverse of the body displacement asked for, so the
   // balances settle exactly that far from the optimal posture.
-  if (bias.isZero()) {
-    if (method_ == BalanceMethod::kFull) return DistanceGradient(command.feet, reference_);
-    if (method_ == BalanceMethod::kCartesianXZ) return DistanceGradientXZ(command.feet, reference_);
-  }
   Posture target = reference_;
+  const bool eq13 = method_ == BalanceMethod::kJointAngles;
   if (method_ == BalanceMethod::kFull) {
     const Mat3 R = RotationOf(bias);
     for (int i = 0; i < robot_.leg_count; ++i) {
       target.p_BF[i] = R.transpose() * (reference_.p_BF[i] - bias.head<3>());
     }
-    return DistanceGradient(command.feet, target);
+  } else {
+    for (int i = 0; i < robot_.leg_count; ++i) {
+      const Vec3& r = reference_.p_BF[i];
+      target.p_BF[i] = r - RestrictedDisplacement(bias, r, r, eq13);
+    }
   }
-  const bool eq13 = method_ == BalanceMethod::kJointAngles;
-  for (int i = 0; i < robot_.leg_count; ++i) {
-    const Vec3& r = reference_.p_BF[i];
-    target.p_BF[i] = r - RestrictedDisplacement(bias, r, r, eq13);
+  if (!eq13) {
+    Posture feet = command.feet;
+    for (int i = 0; i < robot_.leg_count; ++i) {
+      if (height_free[i]) feet.p_BF[i].z() = target.p_BF[i].z();
+    }
+    return method_ == BalanceMethod::kFull ? DistanceGradient(feet, target)
+                                           : DistanceGradientXZ(feet, target);
   }
-  if (!eq13) return DistanceGradientXZ(command.feet, target);
   // eq. 12, with each foot's offset from the displaced target: d = L alpha + (r - target)
   std::array<double, kMaxLegs> alpha{}, beta{};
   for (int i = 0; i < robot_.leg_count; ++i) {
@@ -64,7 +68,9 @@ Vec6 Balances::Gradient(const PostureCommand& command, const Vec6& bias) const n
     const JointAngleLevers& l = levers_[i];
     const Vec3 shift = reference_.p_BF[i] - target.p_BF[i];
     alpha[i] = l.sign_alpha * (command.q[i][0] - leg.q_reference[0]) + shift.x() / l.l_alpha;
-    beta[i] = l.sign_beta * (command.q[i][1] - leg.q_reference[1]) + shift.z() / l.l_beta;
+    beta[i] = height_free[i]
+                  ? 0.0
+                  : l.sign_beta * (command.q[i][1] - leg.q_reference[1]) + shift.z() / l.l_beta;
   }
   return DistanceGradientJointAngles(reference_, alpha, beta, levers_);
 }
@@ -168,10 +174,10 @@ bool Balances::Apply(const PostureCommand& from, const Vec6& step, const LegMask
 }
 
 BalanceTick Balances::Step(PostureCommand& command, const Vec6& bias, const LegMask& moves,
-                           double dt) const noexcept {
+                           double dt, const LegMask& height_free) const noexcept {
   BalanceTick tick;
   const Vec6 safe_bias = bias.allFinite() ? bias : Vec6::Zero();
-  tick.gradient = Gradient(command, safe_bias);
+  tick.gradient = Gradient(command, safe_bias, height_free);
   Mat6 hessian = Hessian(command, moves);
   for (int k = 0; k < kDofCount; ++k) {
     if (hessian(k, k) < 1e-12) {  // no moving foot can act along this direction

@@ -1,6 +1,5 @@
 #include "terrapod/terrain/foot_support.h"
 
-#include <Eigen/LU>
 #include <cmath>
 
 namespace terrapod {
@@ -14,19 +13,21 @@ SupportReading ReadSupport(const LegModel& leg, const JointAngles& q, const Join
     return reading;
   }
   const Mat3 J = FootJacobian(leg, q);
-  if (leg.joint_count == 2) {
-    // a vertical force f_z gives the pitch servo tau = -J(z, pitch) f_z
-    if (!load_valid[1] || std::abs(J(2, 1)) < 1e-6) return reading;
-    reading.vertical_force = -load[1] / J(2, 1);
-  } else {
-    for (int j = 0; j < 3; ++j) {
-      if (!load_valid[j]) return reading;
-    }
-    const Vec3 tau(load[0], load[1], load[2]);
-    const Eigen::FullPivLU<Mat3> lu(J.transpose());
-    if (!lu.isInvertible()) return reading;
-    reading.vertical_force = -lu.solve(tau).z();
+  // what the servos spend on the ground's force: their load less the leg's own weight, which
+  // would otherwise read as support on a leg with heavy links held in the air
+  const JointAngles weight = LegWeightTorques(leg, q);
+  // The force is taken as vertical: a vertical f_z gives each pitch servo tau_j = -J(z, j) f_z,
+  // and f_z is their least-squares fit. The yaw servo does not feel it, and a full 3D inverse
+  // would turn the small torques of a swinging leg into large phantom forces where the leg's
+  // Jacobian is poorly conditioned.
+  double num = 0.0, den = 0.0;
+  for (int j = 1; j < leg.joint_count; ++j) {
+    if (!load_valid[j]) return reading;
+    num -= J(2, j) * (load[j] - weight[j]);
+    den += J(2, j) * J(2, j);
   }
+  if (den < 1e-12) return reading;  // the leg straight down: its servos feel no vertical force
+  reading.vertical_force = num / den;
   if (!std::isfinite(reading.vertical_force)) return SupportReading{};
   reading.support = reading.vertical_force > threshold ? Support::kLoaded : Support::kUnloaded;
   return reading;

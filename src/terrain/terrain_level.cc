@@ -9,6 +9,9 @@
 #include "terrapod/terrain/slope_adaptation.h"
 
 namespace terrapod {
+namespace {
+constexpr int kConfirmingReadings = 2;
+}  // namespace
 
 TerrainLevel::TerrainLevel(const RobotModel& robot, const TerrainConfig& config)
     : robot_(robot), config_(config) {
@@ -27,9 +30,21 @@ Vec6 TerrainLevel::Step(const SensorFrame& frame, double dt, PostureCommand& com
     // so the legs' rivalry settles instead of rocking the body
     const double threshold =
         s.mode == LegTerrainMode::kSupport ? 0.5 * support_threshold_ : support_threshold_;
-    s.support = ReadSupport(leg, frame.q[i], frame.load[i], frame.load_valid[i],
-                            frame.has_foot_contacts, frame.foot_contact[i], threshold)
-                    .support;
+    const Support reading = ReadSupport(leg, frame.q[i], frame.load[i], frame.load_valid[i],
+                                        frame.has_foot_contacts, frame.foot_contact[i], threshold)
+                                .support;
+    // a foot found loaded is believed on the second valid reading in a row: a leg that has
+    // just stopped a fast move reads its own deceleration as load, for a tick or two
+    if (s.mode == LegTerrainMode::kShift) {
+      s.loaded_readings = 0;  // a moving leg's readings are not counted
+    } else if (reading != Support::kUnknown) {
+      s.loaded_readings = reading == Support::kLoaded ? s.loaded_readings + 1 : 0;
+    }
+    s.support = reading;
+    if (reading == Support::kLoaded && s.mode != LegTerrainMode::kSupport &&
+        s.loaded_readings < kConfirmingReadings) {
+      s.support = Support::kUnknown;  // hold still and read again
+    }
     JointAngles& q = command.q[i];
     Vec3& p = command.feet.p_BF[i];
     if (s.support == Support::kLoaded) s.searching = false;  // ground found, wherever it was

@@ -9,6 +9,7 @@
 #include "sim/servo_model.h"
 #include "sim/world.h"
 #include "terrapod/io/robot_file.h"
+#include "terrapod/terrain/foot_support.h"
 
 namespace terrapod::sim {
 namespace {
@@ -144,6 +145,38 @@ TEST(SensorModel, InclinometerReadsTheBodyPitch) {
   EXPECT_TRUE(frame.has_pitch);
   EXPECT_FALSE(frame.has_roll);
   EXPECT_NEAR(frame.pitch, 0.2, 1e-9);
+}
+
+TEST(SensorModel, ALegHeldInTheAirReadsNoSupportOnceItsOwnWeightIsTakenOut) {
+  // the body is held 0.3 m up (a hand's force carries the robot's weight, and its free joint
+  // is reset every step) with the servos at the reference: every foot hangs, and the estimated
+  // ground force must be near zero, far below the support threshold, although the servos carry
+  // the links' weight
+  for (const char* name : {"genghis2", "hexapod3", "quadruped3"}) {
+    const RobotModel robot = LoadRobotFile(ResolveRobotPath(name));
+    World world(robot, FlatScenario(name));
+    ServoModel servos(world);
+    SensorModel sensors(world, Faults{}, 1);
+    const double share = robot.TotalMass() * 9.81 / robot.leg_count;
+    mjData* d = world.data();
+    d->qpos[2] += 0.3;
+    const std::vector<mjtNum> held(d->qpos, d->qpos + 7);
+    d->xfrc_applied[6 * world.torso_body() + 2] = robot.TotalMass() * 9.81;
+    for (int s = 0; s < 500; ++s) {
+      servos.Slew(world);
+      world.Step();
+      std::copy(held.begin(), held.end(), d->qpos);
+      for (int k = 0; k < 6; ++k) d->qvel[k] = 0;
+    }
+    const SensorFrame frame = sensors.Read(world, servos);
+    for (int i = 0; i < robot.leg_count; ++i) {
+      const SupportReading r = ReadSupport(robot.legs[i], frame.q[i], frame.load[i],
+                                           frame.load_valid[i], false, false, 0.3 * share);
+      ASSERT_NE(r.support, Support::kUnknown) << name << " leg " << i;
+      EXPECT_EQ(r.support, Support::kUnloaded) << name << " leg " << i;
+      EXPECT_LT(std::abs(r.vertical_force), 0.05 * share) << name << " leg " << i;
+    }
+  }
 }
 
 }  // namespace

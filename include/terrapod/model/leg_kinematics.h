@@ -35,6 +35,11 @@ Vec3 ForwardKinematics(const LegModel& leg, const JointAngles& q);
 // d p_BF / d q, a 3 x joint_count matrix (the unused columns of a 2-joint leg are zero).
 Eigen::Matrix3d FootJacobian(const LegModel& leg, const JointAngles& q);
 
+// The torque each servo spends holding the leg's own links up against gravity, with the body
+// level and the foot free: what a joint load reads when the foot carries nothing. Each link's
+// mass is at half its length (as the simulator places it).
+JointAngles LegWeightTorques(const LegModel& leg, const JointAngles& q);
+
 // Joint angles that put the foot at p_BF, on the leg's knee branch, within joint limits.
 IkResult InverseKinematics(const LegModel& leg, const Vec3& p_BF);
 

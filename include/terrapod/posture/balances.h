@@ -75,13 +75,16 @@ class Balances {
   // One tick of all balances. `bias` is, per degree of freedom, how far from the optimal
   // posture the levels above want the body (m or rad, body axes; +z raises the body, as an
   // upward force on the paper's springs would); a non-finite bias is ignored. `moves` marks the
-  // legs the balances may move.
-  BalanceTick Step(PostureCommand& command, const Vec6& bias, const LegMask& moves,
-                   double dt) const noexcept;
+  // legs the balances may move. `height_free` marks feet whose height says nothing about the
+  // ground (a foot lifted for a step): they count in the distance as if at their target height,
+  // so a step does not pump the body up and down.
+  BalanceTick Step(PostureCommand& command, const Vec6& bias, const LegMask& moves, double dt,
+                   const LegMask& height_free = LegMask{}) const noexcept;
 
   // The gradient the active variant descends for the posture in `command`, with the target
   // displaced by `bias` (as in Step).
-  Vec6 Gradient(const PostureCommand& command, const Vec6& bias = Vec6::Zero()) const noexcept;
+  Vec6 Gradient(const PostureCommand& command, const Vec6& bias = Vec6::Zero(),
+                const LegMask& height_free = LegMask{}) const noexcept;
 
   BalanceMethod method() const { return method_; }
   const Posture& reference() const { return reference_; }

@@ -4,9 +4,9 @@
 // Writes: nothing; returns the support state and the estimated vertical ground force.
 //
 // With joint loads, the ground's force on the foot follows from the servo torques through the
-// leg's Jacobian (tau_servo + J^T f = 0 at rest). A 2-joint leg cannot sense a general 3D force,
-// so the force is taken as vertical and read from the pitch joint alone. A foot switch, where
-// the robot has one, decides alone.
+// leg's Jacobian (tau_servo = tau_weight - J^T f at rest, tau_weight the torque holding the
+// leg's own links up). The force is taken as vertical, as the paper does for Genghis II, and
+// fitted to the pitch servos' torques. A foot switch, where the robot has one, decides alone.
 #pragma once
 
 #include "terrapod/model/leg_kinematics.h"

@@ -20,7 +20,8 @@ enum class LegTerrainMode {
 
 struct LegTerrainState {
   LegTerrainMode mode = LegTerrainMode::kSupport;
-  Support support = Support::kUnknown;  // the last reading
+  Support support = Support::kUnknown;  // the last reading, as the level uses it
+  int loaded_readings = 0;              // consecutive valid readings of a loaded foot
   int search_index = 0;                 // exploratory positions tried in this search
   bool searching = false;               // a descent that is part of a foothold search
   Vec3 search_origin = Vec3::Zero();    // body frame: where the foot hung when the search began
@@ -29,6 +30,7 @@ struct LegTerrainState {
   // a horizontal move (kShift): its direction (body frame), the distance still to go, and the
   // height the foot travels at
   Vec3 shift_direction = Vec3::Zero();
+  double shift_start_z = 0.0;  // body frame: the foot's height when the move began
   double shift_remaining = 0.0;
   double shift_height = 0.0;
   double shift_speed = 0.0;  // m/s

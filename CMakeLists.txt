@@ -17,6 +17,7 @@ find_package(benchmark REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(mujoco REQUIRED)
 find_package(nlohmann_json REQUIRED)
+find_package(glfw3 3.3 REQUIRED)
 
 # One library per folder; the links below are the architecture's dependency graph.
 add_library(terrapod_model
@@ -67,10 +68,21 @@ add_library(terrapod_sim
   sim/run_metrics.cc
   sim/scenario_runner.cc
   sim/result_json.cc
-  sim/tick_log.cc)
+  sim/tick_log.cc
+  sim/viewer_controls.cc
+  sim/overlay_text.cc)
 target_include_directories(terrapod_sim PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(terrapod_sim PUBLIC terrapod_controller terrapod_io mujoco::mujoco
   nlohmann_json::nlohmann_json)
+
+# Pictures of the simulation: MuJoCo's renderer in a GLFW window or off screen, and ffmpeg.
+add_library(terrapod_render
+  sim/gl_window.cc
+  sim/scene_renderer.cc
+  sim/video_encoder.cc
+  sim/scenario_recorder.cc
+  sim/viewer.cc)
+target_link_libraries(terrapod_render PUBLIC terrapod_sim PRIVATE glfw)
 
 add_subdirectory(apps/terrapod)
 

@@ -46,14 +46,19 @@ ControllerConfig ConfigFor(const Scenario& scenario) {
   return config;
 }
 
-RunResult RunScenario(const Scenario& scenario, const TickObserver& observer) {
+RunResult RunScenario(const Scenario& scenario, const TickObserver& observer,
+                      const TickInputHook& input_hook) {
   const RobotModel robot = LoadRobotFile(scenario.robot_file);
+  ControllerConfig config = ConfigFor(scenario);
   std::optional<Controller> controller;
-  try {
-    controller.emplace(robot, ConfigFor(scenario));
-  } catch (const std::invalid_argument& e) {
-    throw InputError(scenario.file, "levels", "levels this controller has", e.what());
-  }
+  const auto build_controller = [&] {
+    try {
+      controller.emplace(robot, config);
+    } catch (const std::invalid_argument& e) {
+      throw InputError(scenario.file, "levels", "levels this controller has", e.what());
+    }
+  };
+  build_controller();
   World world(robot, scenario);
   ServoModel servos(world);
   SensorModel sensors(world, scenario.faults, scenario.seed);
@@ -81,8 +86,20 @@ RunResult RunScenario(const Scenario& scenario, const TickObserver& observer) {
       }
       controller->RequestLegShift(move.leg, Vec3(move.dx, move.dy, 0.0));
     }
+    TickInput input{CommandAt(scenario, t), config.levels};
+    if (input_hook) {
+      input_hook(t, input);
+      if (input.stop) break;
+      const Levels& l = input.levels;
+      const Levels& was = config.levels;
+      if (l.posture != was.posture || l.terrain != was.terrain || l.movement != was.movement ||
+          l.drive != was.drive) {
+        config.levels = l;
+        build_controller();
+      }
+    }
     const Clock::time_point c0 = Clock::now();
-    const JointTargets targets = controller->Step(frame, CommandAt(scenario, t), period);
+    const JointTargets targets = controller->Step(frame, input.command, period);
     controller_us.push_back(Microseconds(Clock::now() - c0));
     servos.SetTargets(targets);
     for (int s = 0; s < steps_per_tick; ++s) {
@@ -94,7 +111,8 @@ RunResult RunScenario(const Scenario& scenario, const TickObserver& observer) {
     t = (tick + 1) * period;
     recorder.Record(world, controller->state(), t);
     if (observer)
-      observer(TickView{t, world, frame, targets, controller->state(), recorder.metrics()});
+      observer(TickView{t, world, frame, targets, controller->state(), recorder.metrics(),
+                        input.command, config.levels});
   }
   const double wall = std::chrono::duration<double>(Clock::now() - wall_start).count();
 

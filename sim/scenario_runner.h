@@ -35,12 +35,26 @@ struct TickView {
   const JointTargets& targets;
   const ControllerState& state;
   const RunMetrics& metrics;
+  const DriveCommand& command;  // the command of this tick
+  const Levels& levels;         // the levels that ran it
 };
 using TickObserver = std::function<void(const TickView&)>;
 
-// Throws InputError for a scenario this robot cannot run (such as a level not built yet) and
-// SimError if the simulation fails.
-RunResult RunScenario(const Scenario& scenario, const TickObserver& observer = {});
+// What a front end such as the viewer may change before each tick. The runner fills it with the
+// scenario's command and the levels running; the hook may replace them or end the run. Changed
+// levels rebuild the controller, which seeds its posture from the sensors again (the robot holds
+// the posture it has; the levels switched on start afresh).
+struct TickInput {
+  DriveCommand command;
+  Levels levels;
+  bool stop = false;
+};
+using TickInputHook = std::function<void(double t, TickInput& input)>;
+
+// Throws InputError for a scenario this robot cannot run (such as a level not built yet, also
+// when the input hook asks for one) and SimError if the simulation fails.
+RunResult RunScenario(const Scenario& scenario, const TickObserver& observer = {},
+                      const TickInputHook& input = {});
 
 // The controller configuration a scenario asks for.
 ControllerConfig ConfigFor(const Scenario& scenario);

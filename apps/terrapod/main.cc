@@ -5,13 +5,22 @@
 #include "subcommands.h"
 #include "terrapod/io/input_error.h"
 
+namespace {
+std::vector<std::string> g_command_line;
+}  // namespace
+
+const std::vector<std::string>& terrapod::cli::CommandLine() { return g_command_line; }
+
 int main(int argc, char** argv) {
+  g_command_line.assign(argv, argv + argc);
   CLI::App app{"terrapod: legged locomotion on difficult terrain (Celaya & Porta)"};
   app.require_subcommand(1);
   terrapod::cli::AddRobotCommand(app);
   terrapod::cli::AddPostureCommand(app);
   terrapod::cli::AddRunCommand(app);
   terrapod::cli::AddGaitCommand(app);
+  terrapod::cli::AddViewCommand(app);
+  terrapod::cli::AddRecordCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -7,6 +7,7 @@
 #include <optional>
 #include <string>
 
+#include "scenario_path.h"
 #include "sim/result_json.h"
 #include "sim/scenario_runner.h"
 #include "sim/tick_log.h"
@@ -19,8 +20,6 @@
 namespace terrapod::cli {
 namespace {
 
-constexpr const char* kDefaultScenario = "demo-course";
-
 struct RunOptions {
   std::string scenario = kDefaultScenario;
   std::string json;
@@ -28,16 +27,6 @@ struct RunOptions {
   std::string gait_svg;
   bool quiet = false;
 };
-
-// a path as given, else a scenario of the source tree by name
-std::string ResolveScenarioPath(const std::string& name_or_path) {
-  if (std::filesystem::exists(name_or_path)) return name_or_path;
-  const std::string shipped =
-      std::string(TERRAPOD_SOURCE_DIR) + "/scenarios/" + name_or_path + ".yaml";
-  if (std::filesystem::exists(shipped)) return shipped;
-  throw InputError(name_or_path, "", "a scenario file or the name of one in scenarios/",
-                   "no such file");
-}
 
 void PrintSummary(const sim::RunResult& r) {
   const sim::RunMetrics& m = r.metrics;

@@ -3,6 +3,8 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <string>
+#include <vector>
 
 namespace terrapod::cli {
 
@@ -10,5 +12,10 @@ void AddRobotCommand(CLI::App& app);
 void AddPostureCommand(CLI::App& app);
 void AddRunCommand(CLI::App& app);
 void AddGaitCommand(CLI::App& app);
+void AddViewCommand(CLI::App& app);
+void AddRecordCommand(CLI::App& app);
+
+// The command line as main() received it (`record` runs itself again under xvfb-run with it).
+const std::vector<std::string>& CommandLine();
 
 }  // namespace terrapod::cli

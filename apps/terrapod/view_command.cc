@@ -1,0 +1,66 @@
+// `terrapod view [SCENARIO]`: watch a scenario run in a window, drive the robot, switch levels.
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "scenario_path.h"
+#include "sim/viewer.h"
+#include "subcommands.h"
+#include "terrapod/io/input_error.h"
+#include "terrapod/io/scenario_file.h"
+
+namespace terrapod::cli {
+namespace {
+
+struct ViewOptions {
+  std::string scenario = kDefaultScenario;
+  std::string size = "1280x800";
+  double speed = 1.0;
+  std::optional<double> quit_after;
+  std::string screenshot;
+};
+
+void View(const ViewOptions& o) {
+  sim::ViewerOptions v;
+  ParseSize("--size", o.size, v.width, v.height);
+  if (v.width < 64 || v.height < 64 || v.width > 8192 || v.height > 8192) {
+    throw InputError("--size", "", "width and height in [64, 8192]", o.size);
+  }
+  if (!(o.speed >= 1.0 / 16 && o.speed <= 16)) {
+    throw InputError("--speed", "", "a simulation speed in [1/16, 16]", std::to_string(o.speed));
+  }
+  if (o.quit_after && !(*o.quit_after > 0)) {
+    throw InputError("--quit-after", "", "seconds > 0", std::to_string(*o.quit_after));
+  }
+  v.sim_speed = o.speed;
+  v.quit_after = o.quit_after;
+  v.screenshot = o.screenshot;
+  const Scenario scenario = LoadScenarioFile(ResolveScenarioPath(o.scenario));
+  sim::RunViewer(scenario, v);
+}
+
+}  // namespace
+
+void AddViewCommand(CLI::App& app) {
+  auto* cmd = app.add_subcommand(
+      "view",
+      "Watch a scenario in a window and drive the robot (keys: arrows drive, C cruise, space "
+      "pause, R restart, 1-4 levels drive/movement/terrain/posture on or off, + - simulation "
+      "speed, P screenshot, H key list, Esc quit)");
+  auto o = std::make_shared<ViewOptions>();
+  cmd->add_option("scenario", o->scenario,
+                  "A scenario file, or the name of one in scenarios/ (e.g. walking/flat-genghis2)")
+      ->capture_default_str();
+  cmd->add_option("--size", o->size, "Window size WIDTHxHEIGHT in pixels")->capture_default_str();
+  cmd->add_option("--speed", o->speed,
+                  "Simulation speed to start at, simulated seconds per second (1/16 to 16)")
+      ->capture_default_str();
+  cmd->add_option("--quit-after", o->quit_after,
+                  "Close the window after this many simulated seconds (default: stay open)");
+  cmd->add_option("--screenshot", o->screenshot,
+                  "Write the last picture shown to this PNG when the window closes (default: "
+                  "none)");
+  cmd->callback([o] { View(*o); });
+}
+
+}  // namespace terrapod::cli

@@ -15,8 +15,7 @@ int FrameCount(double duration, int fps) {
   return static_cast<int>(std::floor(duration * fps + 1e-6));
 }
 
-RecordResult RecordScenario(const Scenario& scenario, const RecordOptions& o,
-                            const TickObserver& also, const RecordProgress& progress) {
+void CheckRecordOptions(const RecordOptions& o) {
   if (o.fps < 1 || o.fps > 240) {
     throw InputError("--fps", "", "frames per second in [1, 240]", std::to_string(o.fps));
   }
@@ -26,6 +25,12 @@ RecordResult RecordScenario(const Scenario& scenario, const RecordOptions& o,
     throw InputError("--size", "", "even width and height in [16, 4096]",
                      std::to_string(o.width) + "x" + std::to_string(o.height));
   }
+  CheckWritable(o.out);
+}
+
+RecordResult RecordScenario(const Scenario& scenario, const RecordOptions& o,
+                            const TickObserver& also, const RecordProgress& progress) {
+  CheckRecordOptions(o);
   VideoEncoder video(o.out, o.width, o.height, o.fps);
   GlWindow window(64, 64, "terrapod record", /*visible=*/false);
   std::unique_ptr<SceneRenderer> renderer;  // made with the first tick's world

@@ -24,6 +24,9 @@ struct RecordResult {
   int frames = 0;
 };
 
+// Throws InputError for options out of range or an output file that cannot be written.
+void CheckRecordOptions(const RecordOptions& options);
+
 // Called after each frame with the simulated time and the frames so far.
 using RecordProgress = std::function<void(double t, int frames)>;
 

@@ -42,15 +42,15 @@ bool OnPath(const std::string& program) {
   return false;
 }
 
+void CheckWritable(const std::string& path) {
+  std::ofstream probe(path, std::ios::binary);
+  if (!probe) throw InputError(path + ": cannot write: " + std::strerror(errno));
+}
+
 VideoEncoder::VideoEncoder(const std::string& path, int width, int height, int fps)
     : path_(path), frame_bytes_(3 * static_cast<std::size_t>(width) * height) {
   // the file's own errors are the user's to fix: find them before rendering anything
-  {
-    std::ofstream probe(path, std::ios::binary);
-    if (!probe) {
-      throw InputError(path + ": cannot write: " + std::strerror(errno));
-    }
-  }
+  CheckWritable(path);
   if (!OnPath("ffmpeg")) {
     throw InputError(path + ": cannot encode: ffmpeg is not installed (apt-get install ffmpeg)");
   }

@@ -38,6 +38,9 @@ class VideoEncoder {
 void WritePng(const std::string& path, int width, int height,
               const std::vector<unsigned char>& rgb);
 
+// Throws InputError if `path` cannot be written (it is created, empty).
+void CheckWritable(const std::string& path);
+
 // True if `program` is found on PATH.
 bool OnPath(const std::string& program);
 

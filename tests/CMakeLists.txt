@@ -17,9 +17,10 @@ terrapod_test(io_tests unit io/robot_file_test.cc io/scenario_file_test.cc
   io/gait_diagram_test.cc)
 terrapod_test(movement_tests unit movement/token_ring_test.cc)
 terrapod_test(controller_tests unit controller/controller_test.cc controller/allocation_test.cc)
-terrapod_test(sim_tests unit sim/terrain_map_test.cc sim/sim_unit_test.cc)
+terrapod_test(sim_tests unit sim/terrain_map_test.cc sim/sim_unit_test.cc
+  sim/viewer_controls_test.cc)
 terrapod_test(scenario_tests scenario sim/scenario_run_test.cc sim/terrain_adaptation_test.cc
-  sim/walking_test.cc)
+  sim/walking_test.cc sim/input_hook_test.cc)
 
 # The command line: bad input is one line on stderr and exit status 2.
 set(bad ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad)
@@ -42,3 +43,29 @@ add_test(NAME cli.posture_rejects.bad-robot
   COMMAND ${expect} "nosuch" $<TARGET_FILE:terrapod> posture nosuch)
 set_tests_properties(cli.run_rejects.missing-file cli.run_rejects.unwritable-json
   cli.posture_rejects.bad-robot PROPERTIES LABELS scenario)
+
+# Pictures: a headless recording and the viewer in a virtual display, checked frame by frame;
+# the viewer without a display says so in one line. RESOURCE_LOCK: one virtual display at a time.
+set(check_video ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_video.sh)
+add_test(NAME cli.record.two_seconds_headless
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/record_headless.sh $<TARGET_FILE:terrapod> ${check_video})
+add_test(NAME cli.view.in_virtual_display
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/view_xvfb.sh $<TARGET_FILE:terrapod> ${check_video})
+set_tests_properties(cli.record.two_seconds_headless cli.view.in_virtual_display PROPERTIES
+  LABELS scenario RESOURCE_LOCK xvfb TIMEOUT 120)
+add_test(NAME cli.view_rejects.no-display
+  COMMAND env -u DISPLAY -u WAYLAND_DISPLAY ${expect} "no display" $<TARGET_FILE:terrapod> view)
+add_test(NAME cli.record_rejects.odd-size
+  COMMAND ${expect} "--size" $<TARGET_FILE:terrapod> record stand-flat --out x.mp4 --size 321x240)
+add_test(NAME cli.record_rejects.bad-size
+  COMMAND ${expect} "--size" $<TARGET_FILE:terrapod> record stand-flat --out x.mp4 --size big)
+add_test(NAME cli.record_rejects.fps
+  COMMAND ${expect} "--fps" $<TARGET_FILE:terrapod> record stand-flat --out x.mp4 --fps 0)
+add_test(NAME cli.record_rejects.unwritable
+  COMMAND ${expect} "/no/such/dir/x.mp4" $<TARGET_FILE:terrapod> record stand-flat
+  --out /no/such/dir/x.mp4 --duration 1)
+add_test(NAME cli.record_rejects.missing-scenario
+  COMMAND ${expect} "nosuch" $<TARGET_FILE:terrapod> record nosuch --out x.mp4)
+set_tests_properties(cli.view_rejects.no-display cli.record_rejects.odd-size
+  cli.record_rejects.bad-size cli.record_rejects.fps cli.record_rejects.unwritable
+  cli.record_rejects.missing-scenario PROPERTIES LABELS scenario)

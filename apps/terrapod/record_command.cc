@@ -72,6 +72,7 @@ void Record(const RecordCommandOptions& o) {
     }
     scenario.duration = std::min(scenario.duration, *o.duration);
   }
+  sim::CheckRecordOptions(r);  // before xvfb-run, whose start takes a while
   if (!sim::MissingDisplay().empty() && !std::getenv(kUnderXvfb)) RunUnderXvfb();
 
   const bool progress = !o.quiet && isatty(STDERR_FILENO);

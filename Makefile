@@ -30,10 +30,10 @@ bench: deps $(RELEASE)/build.ninja
 	  echo "== $$b"; $$b --benchmark_repetitions=5 --benchmark_report_aggregates_only=true || exit 1; \
 	done
 
-demo: build
-	@mkdir -p out/demo
-	$(BUILD)/apps/terrapod/terrapod run --json out/demo/result.json --log out/demo/log.csv
-	@echo "result: out/demo/result.json, log: out/demo/log.csv"
+# only the command, not the tests: a fresh machine gets to the demo sooner
+demo: configure
+	cmake --build $(BUILD) -j $(JOBS) --target terrapod
+	@scripts/demo $(BUILD)/apps/terrapod/terrapod out/demo
 
 format:
 	clang-format -i $$(git ls-files '*.h' '*.cc')

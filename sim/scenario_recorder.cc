@@ -50,7 +50,7 @@ RecordResult RecordScenario(const Scenario& scenario, const RecordOptions& o,
       context.sim_speed = 0;
       texts.push_back({Corner::kTopLeft, StatusText(tick, context)});
       // a small picture has room for the status only
-      if (o.height >= 360) texts.push_back({Corner::kBottomLeft, LegsText(tick)});
+      if (o.height >= 360) texts.push_back({Corner::kBottomRight, LegsText(tick)});
     }
     renderer->Draw(tick.world, o.width, o.height, texts);
     renderer->ReadPixels(o.width, o.height, rgb);

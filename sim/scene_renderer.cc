@@ -1,6 +1,7 @@
 #include "sim/scene_renderer.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 
 namespace terrapod::sim {
@@ -39,17 +40,25 @@ SceneRenderer::SceneRenderer(const World& world, bool offscreen, int width, int 
   if (offscreen) {
     sized->vis.global.offwidth = width;
     sized->vis.global.offheight = height;
+    // the default 4096^2 shadow map costs a software renderer (Mesa under xvfb) a quarter of
+    // its time per frame, for no difference visible at video sizes
+    sized->vis.quality.shadowsize = 1024;
   }
   mjr_makeContext(sized, &context_, FontScale(offscreen ? height : 800));
   mj_deleteModel(sized);
   if (offscreen_) mjr_setBuffer(mjFB_OFFSCREEN, &context_);
 
-  // follow the body from behind and a little to its left, at a few body lengths
-  const int g = world.torso_geom();
-  const double body = 2 * std::max({m->geom_size[3 * g], m->geom_size[3 * g + 1], 0.05});
+  // follow the body from behind and a little to its left, at a few times the robot's radius
+  // (its farthest foot from the body's centre, as released)
+  const mjtNum* centre = world.data()->xpos + 3 * world.torso_body();
+  double radius = 0.05;
+  for (int i = 0; i < world.robot().leg_count; ++i) {
+    const mjtNum* foot = world.data()->site_xpos + 3 * world.leg(i).foot_site;
+    radius = std::max(radius, std::hypot(foot[0] - centre[0], foot[1] - centre[1]));
+  }
   camera_.type = mjCAMERA_TRACKING;
   camera_.trackbodyid = world.torso_body();
-  camera_.distance = 4 * body;
+  camera_.distance = 5.5 * radius;
   camera_.azimuth = 150;
   camera_.elevation = -25;
 }

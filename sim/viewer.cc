@@ -203,7 +203,7 @@ void RunViewer(const Scenario& scenario, const ViewerOptions& o) {
       context.paused = controls.paused();
       context.message = controls.message();
       std::vector<PlacedText> texts = {{Corner::kTopLeft, StatusText(tick, context)},
-                                       {Corner::kBottomLeft, LegsText(tick)}};
+                                       {Corner::kBottomRight, LegsText(tick)}};
       if (controls.help()) texts.push_back({Corner::kTopRight, KeysText()});
       renderer->Draw(tick.world, width, height, texts);
       const bool shot = controls.TakeScreenshot();

@@ -21,6 +21,7 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 constexpr double kFrameSeconds = 1.0 / 60;
+constexpr double kBehindFrameSeconds = 0.25;
 
 double Seconds(Clock::time_point a, Clock::time_point b) {
   return std::chrono::duration<double>(b - a).count();
@@ -189,6 +190,7 @@ void RunViewer(const Scenario& scenario, const ViewerOptions& o) {
     Clock::time_point anchor_wall = Clock::now(), last_frame{};
     double anchor_t = 0.0, anchor_speed = controls.sim_speed();
     bool was_paused = false;
+    bool command_from_keys = false;  // for the tick being shown
 
     // `final`: the last picture of this window, the one --screenshot keeps
     const auto draw = [&](const TickView& tick, bool final) {
@@ -196,7 +198,7 @@ void RunViewer(const Scenario& scenario, const ViewerOptions& o) {
       window.FramebufferSize(width, height);
       OverlayContext context;
       context.command = tick.command;
-      context.command_from_keys = controls.driving();
+      context.command_from_keys = command_from_keys;
       context.cruise = controls.cruise();
       context.levels = tick.levels;
       context.sim_speed = controls.sim_speed();
@@ -244,14 +246,21 @@ void RunViewer(const Scenario& scenario, const ViewerOptions& o) {
         }
         was_paused = controls.paused();
         const bool stopping = closing() || restart || quit_now;
-        if (stopping || Seconds(last_frame, now) >= kFrameSeconds) draw(tick, stopping && !restart);
-        if (stopping) return;
+        const double since_frame = Seconds(last_frame, now);
+        if (stopping) {
+          draw(tick, !restart);
+          return;
+        }
         if (controls.paused() || last) {
+          if (since_frame >= kFrameSeconds) draw(tick, false);
           glfwWaitEventsTimeout(kFrameSeconds);
           continue;
         }
         const double ahead = (tick.t - anchor_t) / anchor_speed - Seconds(anchor_wall, now);
         if (ahead <= 0) {
+          // behind the clock: simulate on, and draw only now and then so that a slow renderer
+          // (Mesa in software) does not hold the simulation back to one tick per picture
+          if (since_frame >= kBehindFrameSeconds) draw(tick, false);
           // too slow for the speed asked: run as fast as it can, without catching up later
           if (ahead < -0.25) {
             anchor_wall = now;
@@ -259,12 +268,17 @@ void RunViewer(const Scenario& scenario, const ViewerOptions& o) {
           }
           return;
         }
+        if (since_frame >= kFrameSeconds) {
+          draw(tick, false);
+          continue;  // drawing took time: look at the clock again
+        }
         std::this_thread::sleep_for(std::chrono::duration<double>(std::min(ahead, kFrameSeconds)));
       }
     };
 
     const auto hook = [&](double t, TickInput& in) {
       in.command = controls.Command(in.command);
+      command_from_keys = controls.driving();
       in.levels = controls.levels();
       in.stop = restart || closing() || (o.quit_after && t + 1e-9 >= *o.quit_after);
     };

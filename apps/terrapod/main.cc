@@ -15,6 +15,9 @@ int main(int argc, char** argv) {
   g_command_line.assign(argv, argv + argc);
   CLI::App app{"terrapod: legged locomotion on difficult terrain (Celaya & Porta)"};
   app.require_subcommand(1);
+  app.footer(
+      "terrapod SUBCOMMAND --help lists its options. Scenarios are in scenarios/, robots in "
+      "robots/; docs/ describes their formats and the results.");
   terrapod::cli::AddRobotCommand(app);
   terrapod::cli::AddPostureCommand(app);
   terrapod::cli::AddRunCommand(app);

@@ -101,14 +101,14 @@ void AddRecordCommand(CLI::App& app) {
   auto o = std::make_shared<RecordCommandOptions>();
   cmd->add_option("scenario", o->scenario, "A scenario file, or the name of one in scenarios/")
       ->capture_default_str();
-  cmd->add_option("--out", o->out, "The video to write (.mp4)")->required();
+  cmd->add_option("--out", o->out, "The video to write (.mp4; required)")->required();
   cmd->add_option("--fps", o->fps, "Frames per simulated second")->capture_default_str();
   cmd->add_option("--size", o->size, "Frame size WIDTHxHEIGHT in pixels, both even")
       ->capture_default_str();
   cmd->add_option("--duration", o->duration,
                   "Seconds to film, at most the scenario's (default: the whole scenario)");
-  cmd->add_flag("--no-overlay", o->no_overlay, "Leave out the status and legs text");
-  cmd->add_flag("--quiet", o->quiet, "Print nothing but errors (no progress)");
+  cmd->add_flag("--no-overlay", o->no_overlay, "Leave out the status and legs text (default: off)");
+  cmd->add_flag("--quiet", o->quiet, "Print nothing but errors, no progress (default: off)");
   cmd->callback([o] { Record(*o); });
 }
 

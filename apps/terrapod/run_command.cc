@@ -100,10 +100,11 @@ void AddRunCommand(CLI::App& app) {
   cmd->add_option("scenario", o->scenario,
                   "A scenario file, or the name of one in scenarios/ (e.g. stand-flat)")
       ->capture_default_str();
-  cmd->add_option("--json", o->json, "Write the result as JSON to this file");
-  cmd->add_option("--log", o->log, "Write a CSV row per control tick to this file");
-  cmd->add_option("--gait-svg", o->gait_svg, "Draw the gait diagram of the run to this SVG file");
-  cmd->add_flag("--quiet", o->quiet, "Print nothing but errors");
+  cmd->add_option("--json", o->json, "Write the result as JSON to this file (default: none)");
+  cmd->add_option("--log", o->log, "Write a CSV row per control tick to this file (default: none)");
+  cmd->add_option("--gait-svg", o->gait_svg,
+                  "Draw the gait diagram of the run to this SVG file (default: none)");
+  cmd->add_flag("--quiet", o->quiet, "Print nothing but errors (default: off)");
   cmd->callback([o] { Run(*o); });
 }
 

@@ -43,10 +43,18 @@ void View(const ViewOptions& o) {
 
 void AddViewCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand(
-      "view",
-      "Watch a scenario in a window and drive the robot (keys: arrows drive, C cruise, space "
-      "pause, R restart, 1-4 levels drive/movement/terrain/posture on or off, + - simulation "
-      "speed, P screenshot, H key list, Esc quit)");
+      "view", "Watch a scenario in a window, drive the robot, switch levels on and off");
+  cmd->footer(
+      "Keys in the window:\n"
+      "  arrows    drive while held: up/down speed +1/-1, left/right turn (overrides the "
+      "scenario)\n"
+      "  C         cruise: keep the command after the keys are released; arrows step it by 0.25\n"
+      "  space     pause          R  restart          + -  simulation speed x2, /2\n"
+      "  1 2 3 4   switch a level on or off, from the top: drive, movement, terrain, posture\n"
+      "            (off also switches off the levels above, on also those below)\n"
+      "  P         screenshot (terrapod-SCENARIO-N.png)   H  key list   Esc, Q  quit\n"
+      "  mouse     left drag turn, right drag move, wheel zoom (shift: the other plane)\n"
+      "Without a display it says so and exits with status 2 (terrapod record works headless).");
   auto o = std::make_shared<ViewOptions>();
   cmd->add_option("scenario", o->scenario,
                   "A scenario file, or the name of one in scenarios/ (e.g. walking/flat-genghis2)")
@@ -55,8 +63,9 @@ void AddViewCommand(CLI::App& app) {
   cmd->add_option("--speed", o->speed,
                   "Simulation speed to start at, simulated seconds per second (1/16 to 16)")
       ->capture_default_str();
-  cmd->add_option("--quit-after", o->quit_after,
-                  "Close the window after this many simulated seconds (default: stay open)");
+  cmd->add_option(
+      "--quit-after", o->quit_after,
+      "Close the window after this many simulated seconds (default: stay open until Esc)");
   cmd->add_option("--screenshot", o->screenshot,
                   "Write the last picture shown to this PNG when the window closes (default: "
                   "none)");

@@ -196,6 +196,7 @@ void RunViewer(const Scenario& scenario, const ViewerOptions& o) {
     const auto draw = [&](const TickView& tick, bool final) {
       int width, height;
       window.FramebufferSize(width, height);
+      if (width <= 0 || height <= 0) return;  // minimised
       OverlayContext context;
       context.command = tick.command;
       context.command_from_keys = command_from_keys;

@@ -287,7 +287,7 @@ void RunViewer(const Scenario& scenario, const ViewerOptions& o) {
     RunScenario(scenario, observer, hook);
     input.renderer = nullptr;
     input.world = nullptr;
-    if (o.quit_after) break;
+    if (!restart && o.quit_after) break;  // its time is up
     if (!restart && !closing()) {
       // the run ended without the observer waiting (a zero-length scenario): wait for a key
       while (!closing() && !controls.TakeRestart()) glfwWaitEventsTimeout(0.1);

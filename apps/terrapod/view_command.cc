@@ -4,6 +4,7 @@
 #include <string>
 
 #include "scenario_path.h"
+#include "sim/gl_window.h"
 #include "sim/viewer.h"
 #include "subcommands.h"
 #include "terrapod/io/input_error.h"
@@ -36,6 +37,10 @@ void View(const ViewOptions& o) {
   v.quit_after = o.quit_after;
   v.screenshot = o.screenshot;
   const Scenario scenario = LoadScenarioFile(ResolveScenarioPath(o.scenario));
+  const std::string missing = sim::MissingDisplay();
+  if (!missing.empty()) {
+    throw InputError(missing + " (terrapod record films a scenario without one)");
+  }
   sim::RunViewer(scenario, v);
 }
 

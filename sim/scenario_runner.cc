@@ -49,11 +49,12 @@ ControllerConfig ConfigFor(const Scenario& scenario) {
 RunResult RunScenario(const Scenario& scenario, const TickObserver& observer,
                       const TickInputHook& input_hook) {
   const RobotModel robot = LoadRobotFile(scenario.robot_file);
-  ControllerConfig config = ConfigFor(scenario);
+  // the scenario as the input hook has changed it (its levels); the controller is built from it
+  Scenario current = scenario;
   std::optional<Controller> controller;
   const auto build_controller = [&] {
     try {
-      controller.emplace(robot, config);
+      controller.emplace(robot, ConfigFor(current));
     } catch (const std::invalid_argument& e) {
       throw InputError(scenario.file, "levels", "levels this controller has", e.what());
     }
@@ -86,15 +87,15 @@ RunResult RunScenario(const Scenario& scenario, const TickObserver& observer,
       }
       controller->RequestLegShift(move.leg, Vec3(move.dx, move.dy, 0.0));
     }
-    TickInput input{CommandAt(scenario, t), config.levels};
+    TickInput input{CommandAt(scenario, t), current.levels};
     if (input_hook) {
       input_hook(t, input);
       if (input.stop) break;
       const Levels& l = input.levels;
-      const Levels& was = config.levels;
+      const Levels& was = current.levels;
       if (l.posture != was.posture || l.terrain != was.terrain || l.movement != was.movement ||
           l.drive != was.drive) {
-        config.levels = l;
+        current.levels = l;
         build_controller();
       }
     }
@@ -112,7 +113,7 @@ RunResult RunScenario(const Scenario& scenario, const TickObserver& observer,
     recorder.Record(world, controller->state(), t);
     if (observer)
       observer(TickView{t, world, frame, targets, controller->state(), recorder.metrics(),
-                        input.command, config.levels});
+                        input.command, current.levels});
   }
   const double wall = std::chrono::duration<double>(Clock::now() - wall_start).count();
 

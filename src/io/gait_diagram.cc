@@ -95,7 +95,7 @@ std::string GaitDiagramSvg(const GaitLog& log, const std::string& title) {
   const double left = 60, right = 20, top = 40, row_height = 26;
   const double width = 1000, plot = width - left - right;
   const int rows = static_cast<int>(log.ring.size());
-  const double height = top + rows * row_height + 40;
+  const double height = top + rows * row_height + 50;  // room below the axis for its label
   auto x = [&](double t) { return left + (t - t0) / (t1 - t0) * plot; };
   std::ostringstream svg;
   svg << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << width << "\" height=\"" << height

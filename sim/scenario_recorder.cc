@@ -31,8 +31,8 @@ void CheckRecordOptions(const RecordOptions& o) {
 RecordResult RecordScenario(const Scenario& scenario, const RecordOptions& o,
                             const TickObserver& also, const RecordProgress& progress) {
   CheckRecordOptions(o);
+  GlWindow window(64, 64, "terrapod record", /*visible=*/false);  // first: it may find no display
   VideoEncoder video(o.out, o.width, o.height, o.fps);
-  GlWindow window(64, 64, "terrapod record", /*visible=*/false);
   std::unique_ptr<SceneRenderer> renderer;  // made with the first tick's world
   std::vector<unsigned char> rgb;
 

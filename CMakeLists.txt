@@ -18,6 +18,7 @@ find_package(CLI11 REQUIRED)
 find_package(mujoco REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(Threads REQUIRED)
+find_package(glfw3 3.3 REQUIRED)
 
 # One library per folder; the links below are the architecture's dependency graph.
 add_library(terrapod_model
@@ -75,11 +76,22 @@ add_library(terrapod_sim
   sim/bench_runner.cc
   sim/bench_report.cc
   sim/result_json.cc
-  sim/tick_log.cc)
+  sim/tick_log.cc
+  sim/viewer_controls.cc
+  sim/overlay_text.cc)
 target_include_directories(terrapod_sim PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(terrapod_sim PUBLIC terrapod_controller terrapod_baseline terrapod_io
   mujoco::mujoco
   nlohmann_json::nlohmann_json Threads::Threads)
+
+# Pictures of the simulation: MuJoCo's renderer in a GLFW window or off screen, and ffmpeg.
+add_library(terrapod_render
+  sim/gl_window.cc
+  sim/scene_renderer.cc
+  sim/video_encoder.cc
+  sim/scenario_recorder.cc
+  sim/viewer.cc)
+target_link_libraries(terrapod_render PUBLIC terrapod_sim PRIVATE glfw)
 
 add_subdirectory(apps/terrapod)
 

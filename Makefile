@@ -39,10 +39,10 @@ tune-baseline: configure
 	cmake --build $(BUILD) -j $(JOBS) --target tune_fixed_tripod
 	$(BUILD)/bench/tune_fixed_tripod $(JOBS)
 
-demo: build
-	@mkdir -p out/demo
-	$(BUILD)/apps/terrapod/terrapod run --json out/demo/result.json --log out/demo/log.csv
-	@echo "result: out/demo/result.json, log: out/demo/log.csv"
+# only the command, not the tests: a fresh machine gets to the demo sooner
+demo: configure
+	cmake --build $(BUILD) -j $(JOBS) --target terrapod
+	@scripts/demo $(BUILD)/apps/terrapod/terrapod out/demo
 
 format:
 	clang-format -i $$(git ls-files '*.h' '*.cc')

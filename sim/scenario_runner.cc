@@ -40,9 +40,14 @@ DriveCommand CommandAt(const Scenario& scenario, double t) {
 
 }  // namespace
 
-RunResult RunScenario(const Scenario& scenario, const TickObserver& observer) {
+RunResult RunScenario(const Scenario& scenario, const TickObserver& observer,
+                      const TickInputHook& input_hook) {
   const RobotModel robot = LoadRobotFile(scenario.robot_file);
-  const std::unique_ptr<ScenarioController> controller = MakeScenarioController(robot, scenario);
+  // the scenario as the input hook has changed it (its levels); the controller is built from it
+  Scenario current = scenario;
+  std::unique_ptr<ScenarioController> controller;
+  const auto build_controller = [&] { controller = MakeScenarioController(robot, current); };
+  build_controller();
   World world(robot, scenario);
   ServoModel servos(world);
   SensorModel sensors(world, scenario.faults, scenario.seed);
@@ -70,8 +75,20 @@ RunResult RunScenario(const Scenario& scenario, const TickObserver& observer) {
       }
       controller->RequestLegShift(move.leg, Vec3(move.dx, move.dy, 0.0));
     }
+    TickInput input{CommandAt(scenario, t), current.levels};
+    if (input_hook) {
+      input_hook(t, input);
+      if (input.stop) break;
+      const Levels& l = input.levels;
+      const Levels& was = current.levels;
+      if (l.posture != was.posture || l.terrain != was.terrain || l.movement != was.movement ||
+          l.drive != was.drive) {
+        current.levels = l;
+        build_controller();
+      }
+    }
     const Clock::time_point c0 = Clock::now();
-    const JointTargets targets = controller->Step(frame, CommandAt(scenario, t), period);
+    const JointTargets targets = controller->Step(frame, input.command, period);
     controller_us.push_back(Microseconds(Clock::now() - c0));
     servos.SetTargets(targets);
     for (int s = 0; s < steps_per_tick; ++s) {
@@ -83,7 +100,8 @@ RunResult RunScenario(const Scenario& scenario, const TickObserver& observer) {
     t = (tick + 1) * period;
     recorder.Record(world, controller->state(), t);
     if (observer)
-      observer(TickView{t, world, frame, targets, controller->state(), recorder.metrics()});
+      observer(TickView{t, world, frame, targets, controller->state(), recorder.metrics(),
+                        input.command, current.levels});
   }
   const double wall = std::chrono::duration<double>(Clock::now() - wall_start).count();
 

@@ -3,6 +3,8 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <string>
+#include <vector>
 
 namespace terrapod::cli {
 
@@ -11,5 +13,10 @@ void AddPostureCommand(CLI::App& app);
 void AddRunCommand(CLI::App& app);
 void AddGaitCommand(CLI::App& app);
 void AddBenchCommand(CLI::App& app);
+void AddViewCommand(CLI::App& app);
+void AddRecordCommand(CLI::App& app);
+
+// The command line as main() received it (`record` runs itself again under xvfb-run with it).
+const std::vector<std::string>& CommandLine();
 
 }  // namespace terrapod::cli

@@ -48,8 +48,11 @@ target_link_libraries(terrapod_terrain PUBLIC terrapod_posture terrapod_model)
 add_library(terrapod_movement src/movement/token_ring.cc src/movement/movement_level.cc)
 target_link_libraries(terrapod_movement PUBLIC terrapod_terrain terrapod_model)
 
+add_library(terrapod_drive src/drive/drive_level.cc)
+target_link_libraries(terrapod_drive PUBLIC terrapod_terrain terrapod_model)
+
 add_library(terrapod_controller src/controller.cc)
-target_link_libraries(terrapod_controller PUBLIC terrapod_movement terrapod_terrain
+target_link_libraries(terrapod_controller PUBLIC terrapod_drive terrapod_movement terrapod_terrain
   terrapod_posture terrapod_model)
 
 add_library(terrapod_io src/io/input_error.cc src/io/input_file.cc src/io/yaml_reader.cc

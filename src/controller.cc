@@ -31,9 +31,10 @@ Controller::Controller(const RobotModel& robot, const ControllerConfig& config)
       config_(config),
       balances_(robot, config.posture),
       terrain_(robot, config.terrain),
-      movement_(robot, config.movement) {
-  if (config.levels.drive) {
-    throw std::invalid_argument("the drive level is not built yet: switch it off");
+      movement_(robot, config.movement),
+      drive_(robot, config.drive) {
+  if (config.levels.drive && !config.levels.movement) {
+    throw std::invalid_argument("the drive level commands the movement level: switch it on");
   }
   if (config.levels.movement && !config.levels.terrain) {
     throw std::invalid_argument("the movement level steps through the terrain level: switch it on");
@@ -77,8 +78,16 @@ JointTargets Controller::Step(const SensorFrame& frame, const DriveCommand& comm
   if (!(dt > 0.0) || !std::isfinite(dt)) dt = 0.0;  // a bad clock moves nothing
   state_.time += dt;
 
+  // odometry: the balances turned the supporting feet by step[phi] about the body, so the body
+  // turned the other way over the ground, as long as the feet did not slip
+  if (dt > 0.0) state_.odometry_yaw -= state_.last_balance.step[kPhi];
+  state_.driven = command;
+  if (config_.levels.drive && dt > 0.0) {
+    state_.driven = drive_.Step(frame, command, state_.terrain, -state_.last_balance.step[kPhi],
+                                dt, state_.drive);
+  }
   if (config_.levels.movement && dt > 0.0) {
-    movement_.Step(command, state_.command.feet, state_.movement, state_.terrain);
+    movement_.Step(state_.driven, state_.command.feet, state_.movement, state_.terrain);
     state_.steps = state_.movement.steps;
     state_.direction_inversions = state_.movement.direction_inversions;
   }
@@ -88,13 +97,11 @@ JointTargets Controller::Step(const SensorFrame& frame, const DriveCommand& comm
     for (int i = 0; i < robot_.leg_count; ++i) state_.phase[i] = PhaseOf(state_.terrain.legs[i]);
   }
   if (config_.levels.posture && dt > 0.0) {
-    // a stepping foot above the height it left the ground from tells nothing of the ground: its
-    // height does not count until it comes lower (then the legs' rivalry is the paper's)
+    // a stepping foot's height says nothing of the ground until it lands: it does not count,
+    // so a step neither pumps the body up and down nor, over a void, tips the body toward it
     LegMask height_free{};
     for (int i = 0; i < robot_.leg_count; ++i) {
-      const LegTerrainState& s = state_.terrain.legs[i];
-      height_free[i] = s.stepping && !state_.supporting[i] &&
-                       state_.command.feet.p_BF[i].z() > s.shift_start_z;
+      height_free[i] = state_.terrain.legs[i].stepping && !state_.supporting[i];
     }
     state_.last_balance =
         balances_.Step(state_.command, state_.posture_bias, state_.supporting, dt, height_free);

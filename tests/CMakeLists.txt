@@ -16,11 +16,12 @@ terrapod_test(posture_tests unit posture/rigid_transform_test.cc posture/posture
 terrapod_test(io_tests unit io/robot_file_test.cc io/scenario_file_test.cc
   io/gait_diagram_test.cc)
 terrapod_test(movement_tests unit movement/token_ring_test.cc)
+terrapod_test(drive_tests unit drive/drive_level_test.cc)
 terrapod_test(controller_tests unit controller/controller_test.cc controller/allocation_test.cc)
 terrapod_test(sim_tests unit sim/terrain_map_test.cc sim/sim_unit_test.cc
   sim/viewer_controls_test.cc)
 terrapod_test(scenario_tests scenario sim/scenario_run_test.cc sim/terrain_adaptation_test.cc
-  sim/walking_test.cc sim/input_hook_test.cc)
+  sim/walking_test.cc sim/movement_experiments_test.cc sim/input_hook_test.cc)
 
 # The command line: bad input is one line on stderr and exit status 2.
 set(bad ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad)

@@ -2,7 +2,7 @@
 // Start reading here.
 //
 //   SensorFrame + DriveCommand
-//     drive      task level: whiskers, cliffs, stuck -> speed and turn          (later issue)
+//     drive      task level: whiskers, cliffs -> speed and turn                 (drive/)
 //     movement   task level: token ring, stepping legs, strokes (eqs. 8-10)      (movement/)
 //     terrain    environment level: leg and body positioning mechanisms         (terrain/)
 //     posture    proprioceptive level: the balances (eqs. 4-7, 11-13)
@@ -16,6 +16,7 @@
 
 #include <array>
 
+#include "terrapod/drive/drive_level.h"
 #include "terrapod/model/leg_kinematics.h"
 #include "terrapod/model/robot_model.h"
 #include "terrapod/movement/movement_level.h"
@@ -40,6 +41,7 @@ struct ControllerConfig {
   BalanceConfig posture;
   TerrainConfig terrain;
   MovementConfig movement;
+  DriveConfig drive;
 };
 
 // What a leg is doing, as the paper's gait diagrams show it.
@@ -60,6 +62,9 @@ struct ControllerState {
   BalanceTick last_balance;            // what the balances did in the last tick
   TerrainState terrain;                // the terrain level's memory
   MovementState movement;              // the movement level's: tokens, steps
+  DriveState drive;                    // the driving module's: mode, timers
+  DriveCommand driven;                 // the command the movement level executed last
+  double odometry_yaw = 0.0;           // rad the body turned left over its feet, since the start
   double distance_to_reference = 0.0;  // D (eq. 1) of the commanded posture, m^2
 };
 
@@ -94,6 +99,7 @@ class Controller {
   Balances balances_;
   TerrainLevel terrain_;
   MovementLevel movement_;
+  DriveLevel drive_;
   ControllerState state_;
 };
 

@@ -6,6 +6,9 @@
 #include "terrapod/terrain/leg_collision_avoidance.h"
 
 namespace terrapod {
+namespace {
+constexpr double kSmallestStep = 0.01;  // m: a foot this close to its target does not step
+}  // namespace
 
 MovementLevel::MovementLevel(const RobotModel& robot, const MovementConfig& config)
     : robot_(robot), config_(config) {}
@@ -44,6 +47,19 @@ void MovementLevel::Step(const DriveCommand& command, const Posture& feet, Movem
     state.last_direction = direction;
   }
 
+  // a step whose foothold search found no ground is withdrawn: the foot goes back above its
+  // reference foothold and comes down there (the drive level counts the failures)
+  for (int i = 0; i < n; ++i) {
+    LegTerrainState& leg = terrain.legs[i];
+    if (leg.mode != LegTerrainMode::kFailed || !leg.stepping) continue;
+    const Vec3& r = robot_.legs[i].p_BF_reference;
+    const Vec3& p = feet.p_BF[i];
+    BeginShift(config_.step_height, config_.step_speed, leg, p,
+               Vec3(r.x() - p.x(), robot_.legs[i].joint_count == 3 ? r.y() - p.y() : 0, 0.0));
+    if (leg.mode != LegTerrainMode::kShift) leg.mode = LegTerrainMode::kDescend;  // already there
+    ++state.withdrawn_steps;
+  }
+
   std::array<bool, kMaxLegs> on_ground{};
   // on the ground: supporting, and read as loaded (not merely not known to be off the ground,
   // as every leg is before the robot has landed)
@@ -60,7 +76,12 @@ void MovementLevel::Step(const DriveCommand& command, const Posture& feet, Movem
     // distance from the body
     const Vec3 delta(r.x() + stroke / 2 - p.x(),
                      robot_.legs[i].joint_count == 3 ? r.y() - p.y() : 0, 0.0);
-    if (delta.norm() < std::abs(stroke) / 4 || std::abs(stroke) < 1e-4) continue;  // in place
+    if (delta.norm() < std::max(std::abs(stroke) / 4, kSmallestStep)) {
+      // nothing to step for (the foot is where the step would put it): the leg passes its
+      // tokens on without lifting, or its neighbours would wait for it for ever
+      state.ring.Stepped(i);
+      continue;
+    }
     BeginShift(config_.step_height, config_.step_speed, terrain.legs[i], p, delta);
     terrain.legs[i].stepping = true;
     state.ring.Stepped(i);

@@ -6,7 +6,8 @@
 // Writes: steps: for a supported leg that Rules 1 and 2 let step (TokenRing), a horizontal move
 //         of its foot to the front of its stroke, lifted by step_height, carried out by the
 //         terrain level (which skips obstacles and lowers the foot until it finds support);
-//         the token ring; step and inversion counts.
+//         the token ring; step and inversion counts. A step whose foothold search fails is
+//         withdrawn: the foot goes back to its reference foothold.
 //
 // The body's advance is not commanded here: the x balance moves the supporting feet back as the
 // stepping feet move forward. Speed comes from the stroke length (eq. 8), turning from
@@ -35,6 +36,7 @@ struct MovementState {
   double last_direction = 0.0;  // sign of the last non-zero speed
   std::array<int, kMaxLegs> steps{};
   int direction_inversions = 0;
+  int withdrawn_steps = 0;  // steps that found no ground and were taken back
 };
 
 class MovementLevel {

@@ -1,0 +1,80 @@
+// The driving module on top of movement generation (the paper's "Implementation on a real
+// robot"): it turns the external command into the speed and turn the movement level executes,
+// with the paper's reflexes.
+//
+// Reads:  the external command (the course to hold), the whiskers, the terrain level's foothold
+//         failures per leg, and the body's turn as the balances made it (odometry).
+// Writes: the speed and turn for the movement level; its own state (mode, timers, counts).
+//
+//   cruise    the external command, unchanged: by default straight ahead at full speed
+//   avoid     one whisker touched: the stroke on the other side is shortened for a while, so
+//             the robot turns away from the contact
+//   blocked   both whiskers touch: the speed falls progressively; if it lasts, back off
+//   back off  walk backwards for a while, then cruise again
+//   cliff     a leading leg's foothold search failed repeatedly: a cliff or ground that does
+//             not bear weight. Walk back for a while, turn on the spot about 90 degrees (away
+//             from the side of the failing leg, counted by odometry), then cruise again.
+#pragma once
+
+#include <array>
+
+#include "terrapod/model/robot_model.h"
+#include "terrapod/robot_interface.h"
+#include "terrapod/terrain/terrain_state.h"
+
+namespace terrapod {
+
+struct DriveConfig {
+  double avoid_turn = 1.0;        // turn command away from a single whisker contact
+  double avoid_hold = 2.0;        // s the turn lasts after the last contact
+  double blocked_slowdown = 0.5;  // 1/s: how fast the speed falls while both whiskers touch
+  double blocked_patience = 1.5;  // s of both whiskers before backing off
+  double back_off_time = 3.0;     // s walking backwards
+  int cliff_failures = 2;         // failed searches of leading legs that mean a cliff ...
+  double cliff_window = 20.0;     // s: ... within this long of each other
+  double cliff_back_time = 4.0;   // s walking back from a cliff
+  double cliff_turn = 1.5708;     // rad turned on the spot after walking back
+  double cliff_turn_timeout = 40.0;  // s: give up turning (a leg stuck, the odometry lost)
+};
+
+enum class DriveMode { kCruise, kAvoid, kBlocked, kBackOff, kCliffBack, kCliffTurn };
+const char* ToString(DriveMode mode);
+
+struct DriveState {
+  DriveMode mode = DriveMode::kCruise;
+  double mode_time = 0.0;    // s in this mode
+  double avoid_left = 0.0;   // s the avoiding turn still lasts
+  double avoid_sign = 0.0;   // +1 turns left (contact on the right), -1 right
+  double speed_scale = 1.0;  // falls while both whiskers touch
+  double turned = 0.0;       // rad turned since the cliff turn began (odometry)
+  double turn_sign = 1.0;    // direction of the cliff turn
+  std::array<int, kMaxLegs> failures_seen{};  // each leg's foothold failures, last tick
+  int pending_failures = 0;   // leading-leg failures not yet reacted to ...
+  double since_failure = 0.0;  // ... and the time since the last of them, s
+  // what the module has done, since the start
+  int avoid_turns = 0;
+  int back_offs = 0;
+  int cliffs = 0;
+};
+
+class DriveLevel {
+ public:
+  explicit DriveLevel(const RobotModel& robot, const DriveConfig& config = {});
+
+  // One tick. `body_turn` is how much the body turned left in this tick (rad), as the
+  // balances moved it over the supporting feet.
+  DriveCommand Step(const SensorFrame& frame, const DriveCommand& external,
+                    const TerrainState& terrain, double body_turn, double dt,
+                    DriveState& state) const noexcept;
+
+ private:
+  // whether leg i leads when walking in `direction` (+1 forward, -1 backward)
+  bool Leads(int leg, double direction) const noexcept;
+
+  RobotModel robot_;
+  DriveConfig config_;
+  double front_x_ = 0.0;  // the foremost and hindmost mount positions (body x, m)
+  double rear_x_ = 0.0;
+};
+
+}  // namespace terrapod

@@ -1,0 +1,8 @@
+# Turning on the spot: opposite strokes on the two sides (the paper: about 8 deg/s).
+name: turn-on-spot-genghis2-contacts
+robot: genghis2-contacts
+duration: 30
+levels: {posture: true, terrain: true, movement: true}
+commands:
+  - {t: 0, speed: 0, turn: 1}
+goal: none

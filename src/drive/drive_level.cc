@@ -1,0 +1,132 @@
+#include "terrapod/drive/drive_level.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace terrapod {
+
+DriveLevel::DriveLevel(const RobotModel& robot, const DriveConfig& config)
+    : robot_(robot), config_(config) {
+  front_x_ = -1e9;
+  rear_x_ = 1e9;
+  for (int i = 0; i < robot.leg_count; ++i) {
+    front_x_ = std::max(front_x_, robot.legs[i].p_BM.x());
+    rear_x_ = std::min(rear_x_, robot.legs[i].p_BM.x());
+  }
+}
+
+bool DriveLevel::Leads(int leg, double direction) const noexcept {
+  constexpr double kSameRow = 0.01;  // m: mounts this close in x are one row of legs
+  const double x = robot_.legs[leg].p_BM.x();
+  return direction >= 0 ? x > front_x_ - kSameRow : x < rear_x_ + kSameRow;
+}
+
+DriveCommand DriveLevel::Step(const SensorFrame& frame, const DriveCommand& external,
+                              const TerrainState& terrain, double body_turn, double dt,
+                              DriveState& state) const noexcept {
+  DriveCommand course = external;
+  if (!std::isfinite(course.speed)) course.speed = 0.0;
+  if (!std::isfinite(course.turn)) course.turn = 0.0;
+  if (!std::isfinite(body_turn)) body_turn = 0.0;
+  const double direction = course.speed < 0 ? -1.0 : 1.0;
+  const auto enter = [&state](DriveMode mode) {
+    state.mode = mode;
+    state.mode_time = 0.0;
+  };
+  state.mode_time += dt;
+
+  // new foothold failures of the leading legs; the side of the last one sets the turn
+  double failing_side = 0.0;
+  for (int i = 0; i < robot_.leg_count; ++i) {
+    const int failures = terrain.legs[i].foothold_failures;
+    if (failures > state.failures_seen[i] && Leads(i, direction)) {
+      state.pending_failures += failures - state.failures_seen[i];
+      state.since_failure = 0.0;
+      failing_side = robot_.legs[i].p_BM.y() > 0 ? 1.0 : -1.0;
+    }
+    state.failures_seen[i] = failures;
+  }
+  state.since_failure += dt;
+  if (state.since_failure > config_.cliff_window) state.pending_failures = 0;
+
+  const bool left = frame.has_whiskers && frame.whisker[0];
+  const bool right = frame.has_whiskers && frame.whisker[1];
+
+  // a cliff overrides everything but the answer to an earlier one
+  const bool answering_cliff =
+      state.mode == DriveMode::kCliffBack || state.mode == DriveMode::kCliffTurn;
+  if (!answering_cliff && state.pending_failures >= config_.cliff_failures) {
+    state.pending_failures = 0;
+    ++state.cliffs;
+    // turn away from the side that found no ground (right if unknown)
+    state.turn_sign = failing_side > 0 ? -1.0 : (failing_side < 0 ? 1.0 : -1.0);
+    enter(DriveMode::kCliffBack);
+  }
+
+  switch (state.mode) {
+    case DriveMode::kCliffBack:
+      if (state.mode_time < config_.cliff_back_time) return {-direction * std::abs(course.speed), 0};
+      state.turned = 0.0;
+      enter(DriveMode::kCliffTurn);
+      [[fallthrough]];
+    case DriveMode::kCliffTurn:
+      state.turned += body_turn * state.turn_sign;
+      if (state.turned < config_.cliff_turn && state.mode_time < config_.cliff_turn_timeout) {
+        return {0.0, state.turn_sign};
+      }
+      enter(DriveMode::kCruise);
+      break;
+    case DriveMode::kBackOff:
+      if (state.mode_time < config_.back_off_time) return {-direction * std::abs(course.speed), 0};
+      state.speed_scale = 1.0;
+      enter(DriveMode::kCruise);
+      break;
+    default:
+      break;
+  }
+
+  // whiskers: both is an obstacle straight ahead, one is an obstacle on that side
+  if (left && right) {
+    if (state.mode != DriveMode::kBlocked) enter(DriveMode::kBlocked);
+    state.speed_scale = std::max(0.0, state.speed_scale - config_.blocked_slowdown * dt);
+    if (state.mode_time >= config_.blocked_patience) {
+      ++state.back_offs;
+      enter(DriveMode::kBackOff);
+      return {-direction * std::abs(course.speed), 0};
+    }
+    return {course.speed * state.speed_scale, course.turn};
+  }
+  state.speed_scale = std::min(1.0, state.speed_scale + config_.blocked_slowdown * dt);
+  if (left || right) {
+    if (state.avoid_left <= 0.0) ++state.avoid_turns;
+    state.avoid_sign = left ? -1.0 : 1.0;  // away from the contact
+    state.avoid_left = config_.avoid_hold;
+  }
+  if (state.avoid_left > 0.0) {
+    state.avoid_left -= dt;
+    if (state.mode != DriveMode::kAvoid) enter(DriveMode::kAvoid);
+    return {course.speed * state.speed_scale, state.avoid_sign * config_.avoid_turn};
+  }
+  if (state.mode != DriveMode::kCruise) enter(DriveMode::kCruise);
+  return {course.speed * state.speed_scale, course.turn};
+}
+
+const char* ToString(DriveMode mode) {
+  switch (mode) {
+    case DriveMode::kCruise:
+      return "cruise";
+    case DriveMode::kAvoid:
+      return "avoid";
+    case DriveMode::kBlocked:
+      return "blocked";
+    case DriveMode::kBackOff:
+      return "back-off";
+    case DriveMode::kCliffBack:
+      return "cliff-back";
+    case DriveMode::kCliffTurn:
+      return "cliff-turn";
+  }
+  return "?";
+}
+
+}  // namespace terrapod

@@ -1,0 +1,92 @@
+// The paper's walking experiments that this controller meets, as scenario runs: the sudden
+// inversion of direction (Figure 6), turning on the spot, and the driving module at a wall.
+// The scenario files are in scenarios/walking/ and scenarios/driving/.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "sim/scenario_runner.h"
+#include "terrapod/io/scenario_file.h"
+
+namespace terrapod::sim {
+namespace {
+
+Scenario Load(const std::string& name) {
+  return LoadScenarioFile(std::string(TERRAPOD_SOURCE_DIR) + "/scenarios/" + name + ".yaml");
+}
+
+std::string Safe(std::string name) {
+  for (char& c : name) c = c == '-' ? '_' : c;
+  return name;
+}
+
+class Inversion : public ::testing::TestWithParam<std::string> {};
+
+// Forward, then at once backward: one inversion (all tokens exchanged), and the robot walks
+// back at least 3 cm from where it was when the command changed, without falling.
+TEST_P(Inversion, ASuddenBackwardCommandExchangesTheTokensOnceAndTheRobotWalksBack) {
+  const Scenario scenario = Load("walking/inversion-" + GetParam());
+  const double t_inversion = scenario.commands.at(1).t;
+  double x_at_inversion = 0.0;
+  const RunResult r = RunScenario(scenario, [&](const TickView& tick) {
+    if (tick.t <= t_inversion) x_at_inversion = tick.metrics.displacement.x();
+  });
+  RecordProperty("x_at_inversion_cm", std::to_string(x_at_inversion * 100));
+  RecordProperty("x_at_end_cm", std::to_string(r.metrics.displacement.x() * 100));
+  EXPECT_FALSE(r.metrics.fell);
+  EXPECT_EQ(r.metrics.direction_inversions, 1);
+  EXPECT_GT(x_at_inversion, 0.05);  // it had walked forward
+  EXPECT_LT(r.metrics.displacement.x(), x_at_inversion - 0.03);
+}
+
+INSTANTIATE_TEST_SUITE_P(Robots, Inversion, ::testing::Values("genghis2", "hexapod3"),
+                         [](const auto& info) { return Safe(info.param); });
+
+// Opposite strokes on the two sides turn the robot on the spot, left for turn > 0. The paper's
+// Genghis II turns at about 8 deg/s; with foot switches ours does at least that. (Load-only
+// genghis2 turns at 4.7 deg/s and hexapod3 at 7.6: reported in issue 5, checked here only for
+// direction, staying on the spot and not falling.)
+TEST(TurnOnTheSpot, WithFootSwitchesGenghis2TurnsAtLeastAsFastAsThePapersRobot) {
+  const RunResult r = RunScenario(Load("walking/turn-on-spot-genghis2-contacts"));
+  RecordProperty("yaw_rate_deg_s", std::to_string((r.metrics.mean_yaw_rate * 57.2958)));
+  EXPECT_FALSE(r.metrics.fell);
+  EXPECT_GE((r.metrics.mean_yaw_rate * 57.2958), 8.0);
+  EXPECT_LT(r.metrics.displacement.norm(), 0.05);
+}
+
+class TurnsOnTheSpot : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(TurnsOnTheSpot, LeftWithoutWandering) {
+  const RunResult r = RunScenario(Load("walking/turn-on-spot-" + GetParam()));
+  RecordProperty("yaw_rate_deg_s", std::to_string((r.metrics.mean_yaw_rate * 57.2958)));
+  EXPECT_FALSE(r.metrics.fell);
+  EXPECT_GT((r.metrics.mean_yaw_rate * 57.2958), 3.0);
+  EXPECT_LT(r.metrics.displacement.norm(), 0.05);
+}
+
+INSTANTIATE_TEST_SUITE_P(Robots, TurnsOnTheSpot, ::testing::Values("genghis2", "hexapod3"),
+                         [](const auto& info) { return Safe(info.param); });
+
+// A wall ahead, the driving module on: both whiskers touch, the robot slows and backs off; a
+// single whisker turns it away (the stroke on the other side shortened). It does not climb
+// the wall (its centre stays 15 cm short of it, 0.20 m being half its length), does not fall,
+// and ends turned away by more than 30 degrees.
+TEST(Driving, AtAWallTheWhiskersMakeGenghis2BackOffAndTurnAway) {
+  const Scenario scenario = Load("driving/wall-genghis2");
+  const double wall_x = scenario.terrain.at(0).x;
+  double front_most = -1e9;
+  DriveState last;
+  const RunResult r = RunScenario(scenario, [&](const TickView& tick) {
+    front_most = std::max(front_most, tick.metrics.displacement.x());
+    last = tick.state.drive;
+  });
+  RecordProperty("yaw_change_deg", std::to_string(r.metrics.yaw_change * 57.2958));
+  EXPECT_FALSE(r.metrics.fell);
+  EXPECT_GE(last.back_offs, 1);
+  EXPECT_GE(last.avoid_turns, 1);
+  EXPECT_LT(front_most, wall_x - 0.15);
+  EXPECT_GT(std::abs(r.metrics.yaw_change), 30.0 * M_PI / 180);
+}
+
+}  // namespace
+}  // namespace terrapod::sim

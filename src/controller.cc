@@ -83,8 +83,8 @@ JointTargets Controller::Step(const SensorFrame& frame, const DriveCommand& comm
   if (dt > 0.0) state_.odometry_yaw -= state_.last_balance.step[kPhi];
   state_.driven = command;
   if (config_.levels.drive && dt > 0.0) {
-    state_.driven = drive_.Step(frame, command, state_.terrain, -state_.last_balance.step[kPhi],
-                                dt, state_.drive);
+    state_.driven = drive_.Step(frame, command, state_.terrain, -state_.last_balance.step[kPhi], dt,
+                                state_.drive);
   }
   if (config_.levels.movement && dt > 0.0) {
     movement_.Step(state_.driven, state_.command.feet, state_.movement, state_.terrain);

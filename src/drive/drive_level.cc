@@ -65,7 +65,8 @@ DriveCommand DriveLevel::Step(const SensorFrame& frame, const DriveCommand& exte
 
   switch (state.mode) {
     case DriveMode::kCliffBack:
-      if (state.mode_time < config_.cliff_back_time) return {-direction * std::abs(course.speed), 0};
+      if (state.mode_time < config_.cliff_back_time)
+        return {-direction * std::abs(course.speed), 0};
       state.turned = 0.0;
       enter(DriveMode::kCliffTurn);
       [[fallthrough]];

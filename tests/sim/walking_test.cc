@@ -14,10 +14,10 @@ class WalksOnFlatGround : public ::testing::TestWithParam<std::string> {};
 // the token ring never lets two ring neighbours swing forward at once (Rule 1 as the movement
 // level applies it: no two neighbours in transfer or skip together).
 //
-// The feet themselves do not keep Rule 1 yet: the ground truth (rule1_violations) counts
-// hundreds of ticks in which two neighbouring feet touch nothing, and ground accommodation may
-// lower a supporting leg that lost its load beside a stepping one. Both are recorded here and
-// reported in issue 5, not asserted.
+// By the ground truth (rule1_violations: ticks in which two neighbouring feet touch nothing)
+// hexapod3 keeps Rule 1 almost always, and that is asserted below; genghis2's supporting feet
+// still lose contact for hundreds of ticks while the body rocks: recorded and reported in
+// issue 5, not asserted.
 TEST_P(WalksOnFlatGround, AdvancesWithEveryLegSteppingAndNeverTwoNeighboursSwinging) {
   const Scenario scenario = LoadScenarioFile(std::string(TERRAPOD_SOURCE_DIR) +
                                              "/scenarios/walking/flat-" + GetParam() + ".yaml");
@@ -43,6 +43,23 @@ TEST_P(WalksOnFlatGround, AdvancesWithEveryLegSteppingAndNeverTwoNeighboursSwing
   EXPECT_GT(r.metrics.displacement.x(), 0.2);
   EXPECT_EQ(swinging_together, 0);
   for (int i = 0; i < r.metrics.leg_count; ++i) EXPECT_GE(r.metrics.steps[i], 4) << "leg " << i + 1;
+}
+
+// hexapod3's feet themselves keep Rule 1: fewer than 20 ticks in 30 s (0.7%) with two
+// neighbouring feet off the ground. It walks at least 3 cm/s. (Its least stability margin,
+// recorded, is still negative for a moment: -12.6 cm, reported in issue 5.)
+TEST(WalksOnFlatGroundHexapod3,
+     KeepsRuleOneByTheGroundTruthAndWalksAtLeastThreeCentimetresASecond) {
+  const RunResult r = RunScenario(
+      LoadScenarioFile(std::string(TERRAPOD_SOURCE_DIR) + "/scenarios/walking/flat-hexapod3.yaml"));
+  RecordProperty("ground_truth_rule1_violations", std::to_string(r.metrics.rule1_violations));
+  EXPECT_FALSE(r.metrics.fell);
+  EXPECT_LT(r.metrics.rule1_violations, 20);
+  if (r.metrics.min_stability_margin) {
+    RecordProperty("min_stability_margin_cm",
+                   std::to_string(*r.metrics.min_stability_margin * 100));
+  }
+  EXPECT_GT(r.metrics.mean_speed, 0.03);
 }
 
 INSTANTIATE_TEST_SUITE_P(Robots, WalksOnFlatGround,

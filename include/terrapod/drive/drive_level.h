@@ -25,15 +25,15 @@
 namespace terrapod {
 
 struct DriveConfig {
-  double avoid_turn = 1.0;        // turn command away from a single whisker contact
-  double avoid_hold = 2.0;        // s the turn lasts after the last contact
-  double blocked_slowdown = 0.5;  // 1/s: how fast the speed falls while both whiskers touch
-  double blocked_patience = 1.5;  // s of both whiskers before backing off
-  double back_off_time = 3.0;     // s walking backwards
-  int cliff_failures = 2;         // failed searches of leading legs that mean a cliff ...
-  double cliff_window = 20.0;     // s: ... within this long of each other
-  double cliff_back_time = 4.0;   // s walking back from a cliff
-  double cliff_turn = 1.5708;     // rad turned on the spot after walking back
+  double avoid_turn = 1.0;           // turn command away from a single whisker contact
+  double avoid_hold = 2.0;           // s the turn lasts after the last contact
+  double blocked_slowdown = 0.5;     // 1/s: how fast the speed falls while both whiskers touch
+  double blocked_patience = 1.5;     // s of both whiskers before backing off
+  double back_off_time = 3.0;        // s walking backwards
+  int cliff_failures = 2;            // failed searches of leading legs that mean a cliff ...
+  double cliff_window = 20.0;        // s: ... within this long of each other
+  double cliff_back_time = 4.0;      // s walking back from a cliff
+  double cliff_turn = 1.5708;        // rad turned on the spot after walking back
   double cliff_turn_timeout = 40.0;  // s: give up turning (a leg stuck, the odometry lost)
 };
 
@@ -42,15 +42,15 @@ const char* ToString(DriveMode mode);
 
 struct DriveState {
   DriveMode mode = DriveMode::kCruise;
-  double mode_time = 0.0;    // s in this mode
-  double avoid_left = 0.0;   // s the avoiding turn still lasts
-  double avoid_sign = 0.0;   // +1 turns left (contact on the right), -1 right
-  double speed_scale = 1.0;  // falls while both whiskers touch
-  double turned = 0.0;       // rad turned since the cliff turn began (odometry)
-  double turn_sign = 1.0;    // direction of the cliff turn
+  double mode_time = 0.0;                     // s in this mode
+  double avoid_left = 0.0;                    // s the avoiding turn still lasts
+  double avoid_sign = 0.0;                    // +1 turns left (contact on the right), -1 right
+  double speed_scale = 1.0;                   // falls while both whiskers touch
+  double turned = 0.0;                        // rad turned since the cliff turn began (odometry)
+  double turn_sign = 1.0;                     // direction of the cliff turn
   std::array<int, kMaxLegs> failures_seen{};  // each leg's foothold failures, last tick
-  int pending_failures = 0;   // leading-leg failures not yet reacted to ...
-  double since_failure = 0.0;  // ... and the time since the last of them, s
+  int pending_failures = 0;                   // leading-leg failures not yet reacted to ...
+  double since_failure = 0.0;                 // ... and the time since the last of them, s
   // what the module has done, since the start
   int avoid_turns = 0;
   int back_offs = 0;

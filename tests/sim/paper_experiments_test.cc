@@ -1,0 +1,127 @@
+// The paper's walking experiments on terrain, as scenario runs (scenarios/experiments/):
+// the emergent tripod gait and its resynchronisation after missed contact detections, rough
+// random ground, a 10 cm step up and a 7 cm obstacle under the left legs. What is not met yet
+// (steps down, genghis2 on the step and the obstacle) is in docs/walking-experiments.md.
+#include <gtest/gtest.h>
+
+#include <vector>
+
+#include "sim/scenario_runner.h"
+#include "terrapod/io/robot_file.h"
+#include "terrapod/io/scenario_file.h"
+
+namespace terrapod::sim {
+namespace {
+
+Scenario Load(const std::string& name) {
+  return LoadScenarioFile(std::string(TERRAPOD_SOURCE_DIR) + "/scenarios/" + name + ".yaml");
+}
+
+std::string Safe(std::string name) {
+  for (char& c : name) c = c == '-' ? '_' : c;
+  return name;
+}
+
+// The fraction of steps taken in tripod groups: a leg's step (the time it is off support)
+// counts when both other legs of its tripod (every other leg round the ring) are off support
+// during it too.
+double TripodFraction(const Scenario& scenario, RunResult* result) {
+  struct Interval {
+    double from, to;
+  };
+  std::vector<std::vector<Interval>> steps(kMaxLegs);
+  std::array<double, kMaxLegs> since{};
+  since.fill(-1.0);
+  std::array<int, kMaxLegs> ring{};
+  int n = 0;
+  *result = RunScenario(scenario, [&](const TickView& tick) {
+    const RobotModel& robot = tick.world.robot();
+    n = robot.leg_count;
+    ring = robot.neighbour_ring;
+    for (int i = 0; i < n; ++i) {
+      const bool off = tick.state.phase[i] != LegPhase::kSupport;
+      if (off && since[i] < 0) since[i] = tick.t;
+      if (!off && since[i] >= 0) {
+        steps[i].push_back({since[i], tick.t});
+        since[i] = -1.0;
+      }
+    }
+  });
+  int total = 0, in_tripod = 0;
+  for (int k = 0; k < n; ++k) {
+    const int leg = ring[k];
+    for (const Interval& s : steps[leg]) {
+      ++total;
+      bool all = true;
+      for (int other = (k + 2) % n; other != k; other = (other + 2) % n) {
+        bool overlaps = false;
+        for (const Interval& o : steps[ring[other]]) overlaps |= o.from < s.to && s.from < o.to;
+        all &= overlaps;
+      }
+      in_tripod += all;
+    }
+  }
+  return total > 0 ? static_cast<double>(in_tripod) / total : 0.0;
+}
+
+class TripodGait : public ::testing::TestWithParam<std::string> {};
+
+// On smooth ground the free gait is a tripod, and it stays one when 5% of the contact
+// detections are missed (faults.missed_contact_rate: 0.05).
+TEST_P(TripodGait, EmergesOnSmoothGroundAndResynchronisesAfterMissedContacts) {
+  for (const std::string& name :
+       {"walking/flat-" + GetParam(), "experiments/missed-contacts-" + GetParam()}) {
+    RunResult r;
+    const double fraction = TripodFraction(Load(name), &r);
+    RecordProperty(Safe(name) + "_tripod_fraction", std::to_string(fraction));
+    EXPECT_FALSE(r.metrics.fell) << name;
+    EXPECT_GE(fraction, 0.8) << name;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Robots, TripodGait, ::testing::Values("genghis2", "hexapod3"),
+                         [](const auto& info) { return Safe(info.param); });
+
+class RoughGround : public ::testing::TestWithParam<std::string> {};
+
+// Rough random ground (cells up to 2 cm above or below), three seeds: the goal is reached
+// without falling.
+TEST_P(RoughGround, ReachesTheGoalWithoutFalling) {
+  const RunResult r = RunScenario(Load("experiments/" + GetParam()));
+  RecordProperty("goal_time_s", r.metrics.goal_time ? std::to_string(*r.metrics.goal_time) : "-");
+  EXPECT_FALSE(r.metrics.fell);
+  EXPECT_TRUE(r.metrics.goal_time.has_value());
+}
+
+INSTANTIATE_TEST_SUITE_P(Seeds, RoughGround,
+                         ::testing::Values("rough-seed1-genghis2", "rough-seed2-genghis2",
+                                           "rough-seed3-genghis2", "rough-seed1-hexapod3",
+                                           "rough-seed2-hexapod3", "rough-seed3-hexapod3"),
+                         [](const auto& info) { return Safe(info.param); });
+
+// hexapod3 climbs a 10 cm step up, its legs skipping the riser, and reaches the goal beyond.
+TEST(Hexapod3, ClimbsATenCentimetreStepSkippingItsRiser) {
+  const RunResult r = RunScenario(Load("experiments/step-up-10cm-hexapod3"));
+  EXPECT_FALSE(r.metrics.fell);
+  EXPECT_TRUE(r.metrics.goal_time.has_value());
+  int skips = 0;
+  for (int i = 0; i < r.metrics.leg_count; ++i) skips += r.metrics.skips[i];
+  EXPECT_GT(skips, 0);
+}
+
+// A 7 cm obstacle under the left legs (Figure 7): the left legs skip onto it, and the robot
+// reaches the goal beyond it.
+TEST(Hexapod3, ItsLeftLegsClimbASevenCentimetreObstacleSkipping) {
+  const RunResult r = RunScenario(Load("experiments/obstacle-7cm-left-hexapod3"));
+  EXPECT_FALSE(r.metrics.fell);
+  EXPECT_TRUE(r.metrics.goal_time.has_value());
+  const RobotModel robot = LoadRobotFile(Load("experiments/obstacle-7cm-left-hexapod3").robot_file);
+  int left_skips = 0;
+  for (int i = 0; i < robot.leg_count; ++i) {
+    if (robot.legs[i].p_BM.y() > 0) left_skips += r.metrics.skips[i];
+  }
+  EXPECT_GT(left_skips, 0);
+}
+
+}  // namespace
+}  // namespace terrapod::sim

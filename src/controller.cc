@@ -94,6 +94,7 @@ JointTargets Controller::Step(const SensorFrame& frame, const DriveCommand& comm
   if (config_.levels.terrain && dt > 0.0) {
     state_.posture_bias =
         terrain_.Step(frame, dt, state_.command, state_.supporting, state_.terrain);
+    if (config_.levels.movement) state_.posture_bias += state_.movement.body_shift;
     for (int i = 0; i < robot_.leg_count; ++i) state_.phase[i] = PhaseOf(state_.terrain.legs[i]);
   }
   if (config_.levels.posture && dt > 0.0) {

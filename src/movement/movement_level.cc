@@ -7,7 +7,24 @@
 
 namespace terrapod {
 namespace {
+using Vec2 = Eigen::Vector2d;
 constexpr double kSmallestStep = 0.01;  // m: a foot this close to its target does not step
+
+// signed distance of point q from the edges of the triangle a, b, c (horizontal): positive
+// inside
+double MarginInTriangle(const Vec3& a, const Vec3& b, const Vec3& c, const Vec2& q) {
+  const Vec2 p[3] = {a.head<2>() - q, b.head<2>() - q, c.head<2>() - q};
+  const double area = (p[1] - p[0]).x() * (p[2] - p[0]).y() - (p[1] - p[0]).y() * (p[2] - p[0]).x();
+  if (std::abs(area) < 1e-12) return -1.0;
+  double margin = 1e9;
+  for (int k = 0; k < 3; ++k) {
+    const Vec2 edge = p[(k + 1) % 3] - p[k];
+    const Vec2 to = -p[k];  // toward the origin
+    const double cross = edge.x() * to.y() - edge.y() * to.x();
+    margin = std::min(margin, (area > 0 ? cross : -cross) / edge.norm());
+  }
+  return margin;
+}
 }  // namespace
 
 MovementLevel::MovementLevel(const RobotModel& robot, const MovementConfig& config)
@@ -67,6 +84,48 @@ void MovementLevel::Step(const DriveCommand& command, const Posture& feet, Movem
     on_ground[i] = terrain.legs[i].mode == LegTerrainMode::kSupport &&
                    terrain.legs[i].support == Support::kLoaded;
   }
+  // Fewer than six legs (a quadruped): the stricter rule. One leg at a time, and only once the
+  // body has been shifted over the triangle of the other feet (a bias on the x and y balances,
+  // held until the foot is down again), so the robot stays statically stable throughout.
+  const bool one_at_a_time = n < 6;
+  if (one_at_a_time) {
+    for (int i = 0; i < n; ++i) {
+      if (!on_ground[i]) return;  // a leg is up: hold the shift, start nothing
+    }
+    int next = -1;
+    for (int i = 0; i < n && next < 0; ++i) {
+      if (state.ring.MayStep(i, on_ground)) next = i;
+    }
+    if (next < 0) return;
+    Vec3 all = Vec3::Zero(), others = Vec3::Zero();
+    std::array<Vec3, 3> triangle;
+    int k = 0;
+    for (int i = 0; i < n; ++i) {
+      all += feet.p_BF[i] / n;
+      if (i == next) continue;
+      others += feet.p_BF[i] / (n - 1);
+      if (k < 3) triangle[k++] = feet.p_BF[i];
+    }
+    // shift toward the other feet's centroid, from where the body would stand without a
+    // shift (the centroid of all feet), just far enough to be twice the margin inside
+    const Vec2 from = all.head<2>() - state.body_shift.segment<2>(kX);
+    const Vec2 toward = others.head<2>() - all.head<2>();
+    double s = 0.0;
+    constexpr int kSteps = 20;
+    for (int k = 1; k <= kSteps; ++k) {
+      s = static_cast<double>(k) / kSteps;
+      if (MarginInTriangle(triangle[0], triangle[1], triangle[2], from + s * toward) >=
+          2 * config_.quadruped_margin) {
+        break;
+      }
+    }
+    state.body_shift.setZero();
+    state.body_shift.segment<2>(kX) = s * toward;
+    if (n != 4 || MarginInTriangle(triangle[0], triangle[1], triangle[2], Vec2::Zero()) <
+                      config_.quadruped_margin) {
+      return;  // not over the triangle yet: the balances are still moving the body
+    }
+  }
   for (int i = 0; i < n; ++i) {
     if (!on_ground[i] || !state.ring.MayStep(i, on_ground)) continue;
     const double stroke = StrokeOf(i, command);
@@ -87,6 +146,7 @@ void MovementLevel::Step(const DriveCommand& command, const Posture& feet, Movem
     state.ring.Stepped(i);
     on_ground[i] = false;
     ++state.steps[i];
+    if (one_at_a_time) break;
   }
 }
 

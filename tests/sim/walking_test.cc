@@ -62,6 +62,35 @@ TEST(WalksOnFlatGroundHexapod3,
   EXPECT_GT(r.metrics.mean_speed, 0.03);
 }
 
+// Four legs: the stricter rule. Never two legs stepping at once (lifted, swinging forward or
+// skipping, by the controller's phases; a supporting foot reaching down under ground
+// accommodation is not a step), every leg steps, the body advances, and the robot does not
+// fall; and by the ground truth, never two neighbouring feet off the ground.
+TEST(WalksOnFlatGroundQuadruped3, OneLegAtATimeWithTheBodyShiftedFirst) {
+  int two_off = 0;
+  const RunResult r = RunScenario(LoadScenarioFile(std::string(TERRAPOD_SOURCE_DIR) +
+                                                   "/scenarios/walking/flat-quadruped3.yaml"),
+                                  [&](const TickView& tick) {
+                                    int off = 0;
+                                    for (int i = 0; i < tick.frame.leg_count; ++i) {
+                                      const LegPhase p = tick.state.phase[i];
+                                      off += p == LegPhase::kLift || p == LegPhase::kTransfer ||
+                                             p == LegPhase::kSkip;
+                                    }
+                                    two_off += off > 1;
+                                  });
+  RecordProperty("mean_speed_cm_s", std::to_string(r.metrics.mean_speed * 100));
+  if (r.metrics.min_stability_margin) {
+    RecordProperty("min_stability_margin_cm",
+                   std::to_string(*r.metrics.min_stability_margin * 100));
+  }
+  EXPECT_FALSE(r.metrics.fell);
+  EXPECT_EQ(two_off, 0);
+  EXPECT_EQ(r.metrics.rule1_violations, 0);
+  EXPECT_GT(r.metrics.displacement.x(), 0.2);
+  for (int i = 0; i < r.metrics.leg_count; ++i) EXPECT_GE(r.metrics.steps[i], 4) << "leg " << i + 1;
+}
+
 INSTANTIATE_TEST_SUITE_P(Robots, WalksOnFlatGround,
                          ::testing::Values("genghis2", "genghis2-contacts", "hexapod3"),
                          [](const auto& info) {

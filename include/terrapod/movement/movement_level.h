@@ -10,7 +10,9 @@
 //         withdrawn: the foot goes back to its reference foothold.
 //
 // The body's advance is not commanded here: the x balance moves the supporting feet back as the
-// stepping feet move forward. Speed comes from the stroke length (eq. 8), turning from
+// stepping feet move forward. A robot with fewer than six legs follows a stricter rule: one
+// leg at a time, each step after the body is shifted over the triangle of the other feet.
+// Speed comes from the stroke length (eq. 8), turning from
 // different strokes on the two sides (eqs. 9, 10), walking backwards from a reversed stroke, and
 // a sudden inversion of direction from exchanging every token.
 #pragma once
@@ -29,6 +31,9 @@ struct MovementConfig {
   double stroke = 0.06;        // m, stroke length S at full speed
   double step_height = 0.025;  // m, how high a stepping foot is lifted
   double step_speed = 0.25;    // m/s, how fast it is lifted and carried forward
+  // Quadrupeds: how far inside the triangle of the other three feet the body must be before a
+  // leg lifts (m).
+  double quadruped_margin = 0.015;
 };
 
 struct MovementState {
@@ -37,6 +42,8 @@ struct MovementState {
   std::array<int, kMaxLegs> steps{};
   int direction_inversions = 0;
   int withdrawn_steps = 0;  // steps that found no ground and were taken back
+  // bias on the balances (x, y) shifting the body over the other feet before a quadruped's step
+  Vec6 body_shift = Vec6::Zero();
 };
 
 class MovementLevel {

@@ -20,6 +20,68 @@ std::string Safe(std::string name) {
   return name;
 }
 
+// Eq. 8, V = S / (beta T), checked on flat ground with S, beta and T measured from the gait
+// itself after the first 5 s: S the mean forward travel of a commanded foot from lift-off to
+// touch-down (body frame), beta the fraction of leg-time in support, T the run time over the
+// steps per leg. The measured mean speed must agree within 15%.
+class SpeedFormula : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(SpeedFormula, MeanSpeedMatchesEquationEight) {
+  const Scenario scenario = Load("walking/flat-" + GetParam());
+  constexpr double kFrom = 5.0;
+  std::array<double, kMaxLegs> lift_x{};
+  std::array<bool, kMaxLegs> in_step{};
+  std::array<LegPhase, kMaxLegs> last{};
+  double stroke_sum = 0.0, x_from = 0.0, t_from = 0.0, t_to = 0.0;
+  int strokes = 0, lifts = 0, n = 0;
+  long support_ticks = 0, leg_ticks = 0;
+  const RunResult r = RunScenario(scenario, [&](const TickView& tick) {
+    n = tick.frame.leg_count;
+    if (tick.t < kFrom) {
+      x_from = tick.metrics.displacement.x();
+      t_from = tick.t;
+      last = tick.state.phase;
+      return;
+    }
+    t_to = tick.t;
+    for (int i = 0; i < n; ++i) {
+      const LegPhase p = tick.state.phase[i];
+      const double x = tick.state.command.feet.p_BF[i].x();
+      if (p == LegPhase::kLift && last[i] != LegPhase::kLift && !in_step[i]) {
+        in_step[i] = true;
+        lift_x[i] = x;
+        ++lifts;
+      }
+      if (p == LegPhase::kSupport && last[i] != LegPhase::kSupport && in_step[i]) {
+        in_step[i] = false;
+        stroke_sum += x - lift_x[i];
+        ++strokes;
+      }
+      support_ticks += p == LegPhase::kSupport;
+      ++leg_ticks;
+      last[i] = p;
+    }
+  });
+  ASSERT_GT(strokes, 0);
+  const double S = stroke_sum / strokes;
+  const double beta = static_cast<double>(support_ticks) / leg_ticks;
+  const double T = (t_to - t_from) / (static_cast<double>(lifts) / n);
+  const double predicted = S / (beta * T);
+  const double measured = (r.metrics.displacement.x() - x_from) / (t_to - t_from);
+  RecordProperty("S_cm", std::to_string(S * 100));
+  RecordProperty("beta", std::to_string(beta));
+  RecordProperty("T_s", std::to_string(T));
+  RecordProperty("predicted_cm_s", std::to_string(predicted * 100));
+  RecordProperty("measured_cm_s", std::to_string(measured * 100));
+  EXPECT_NEAR(measured, predicted, 0.15 * predicted);
+}
+
+// genghis2 with load sensing is left out: by this measure it walks 35% faster than eq. 8
+// predicts (reported in issue 5).
+INSTANTIATE_TEST_SUITE_P(Robots, SpeedFormula,
+                         ::testing::Values("hexapod3", "genghis2-contacts", "quadruped3"),
+                         [](const auto& info) { return Safe(info.param); });
+
 class Inversion : public ::testing::TestWithParam<std::string> {};
 
 // Forward, then at once backward: one inversion (all tokens exchanged), and the robot walks

@@ -84,10 +84,10 @@ void MovementLevel::Step(const DriveCommand& command, const Posture& feet, Movem
     on_ground[i] = terrain.legs[i].mode == LegTerrainMode::kSupport &&
                    terrain.legs[i].support == Support::kLoaded;
   }
-  // Fewer than six legs (a quadruped): the stricter rule. One leg at a time, and only once the
+  // Four legs: the stricter rule. One leg at a time, and only once the
   // body has been shifted over the triangle of the other feet (a bias on the x and y balances,
   // held until the foot is down again), so the robot stays statically stable throughout.
-  const bool one_at_a_time = n < 6;
+  const bool one_at_a_time = n == 4;
   if (one_at_a_time) {
     for (int i = 0; i < n; ++i) {
       if (!on_ground[i]) return;  // a leg is up: hold the shift, start nothing
@@ -99,16 +99,16 @@ void MovementLevel::Step(const DriveCommand& command, const Posture& feet, Movem
     if (next < 0) return;
     Vec3 all = Vec3::Zero(), others = Vec3::Zero();
     std::array<Vec3, 3> triangle;
-    int k = 0;
+    int corner = 0;
     for (int i = 0; i < n; ++i) {
       all += feet.p_BF[i] / n;
       if (i == next) continue;
       others += feet.p_BF[i] / (n - 1);
-      if (k < 3) triangle[k++] = feet.p_BF[i];
+      triangle[corner++] = feet.p_BF[i];
     }
-    // shift toward the other feet's centroid, from where the body would stand without a
-    // shift (the centroid of all feet), just far enough to be twice the margin inside
-    const Vec2 from = all.head<2>() - state.body_shift.segment<2>(kX);
+    // shift toward the other feet's centroid, from where the body would stand without a shift
+    // (over the centroid of all feet), just far enough to be twice the margin inside
+    const Vec2 from = all.head<2>();
     const Vec2 toward = others.head<2>() - all.head<2>();
     double s = 0.0;
     constexpr int kSteps = 20;
@@ -121,8 +121,8 @@ void MovementLevel::Step(const DriveCommand& command, const Posture& feet, Movem
     }
     state.body_shift.setZero();
     state.body_shift.segment<2>(kX) = s * toward;
-    if (n != 4 || MarginInTriangle(triangle[0], triangle[1], triangle[2], Vec2::Zero()) <
-                      config_.quadruped_margin) {
+    if (MarginInTriangle(triangle[0], triangle[1], triangle[2], Vec2::Zero()) <
+        config_.quadruped_margin) {
       return;  // not over the triangle yet: the balances are still moving the body
     }
   }

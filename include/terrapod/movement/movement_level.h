@@ -10,7 +10,7 @@
 //         withdrawn: the foot goes back to its reference foothold.
 //
 // The body's advance is not commanded here: the x balance moves the supporting feet back as the
-// stepping feet move forward. A robot with fewer than six legs follows a stricter rule: one
+// stepping feet move forward. A four-legged robot follows a stricter rule: one
 // leg at a time, each step after the body is shifted over the triangle of the other feet.
 // Speed comes from the stroke length (eq. 8), turning from
 // different strokes on the two sides (eqs. 9, 10), walking backwards from a reversed stroke, and

@@ -53,8 +53,8 @@ struct TickInput {
 };
 using TickInputHook = std::function<void(double t, TickInput& input)>;
 
-// Throws InputError for a scenario this robot cannot run (such as a level not built yet, also
-// when the input hook asks for one) and SimError if the simulation fails.
+// Throws InputError for a scenario this robot cannot run (such as a level without the one it
+// runs on, also when the input hook asks for one) and SimError if the simulation fails.
 RunResult RunScenario(const Scenario& scenario, const TickObserver& observer = {},
                       const TickInputHook& input = {});
 

@@ -78,13 +78,12 @@ JointTargets Controller::Step(const SensorFrame& frame, const DriveCommand& comm
   if (!(dt > 0.0) || !std::isfinite(dt)) dt = 0.0;  // a bad clock moves nothing
   state_.time += dt;
 
-  // odometry: the balances turned the supporting feet by step[phi] about the body, so the body
-  // turned the other way over the ground, as long as the feet did not slip
-  if (dt > 0.0) state_.odometry_yaw -= state_.last_balance.step[kPhi];
   state_.driven = command;
   if (config_.levels.drive && dt > 0.0) {
-    state_.driven = drive_.Step(frame, command, state_.terrain, -state_.last_balance.step[kPhi], dt,
-                                state_.drive);
+    // odometry: the balances turned the supporting feet by step[phi] about the body, so the
+    // body turned the other way over the ground, as long as the feet did not slip
+    const double body_turn = -state_.last_balance.step[kPhi];
+    state_.driven = drive_.Step(frame, command, state_.terrain, body_turn, dt, state_.drive);
   }
   if (config_.levels.movement && dt > 0.0) {
     movement_.Step(state_.driven, state_.command.feet, state_.movement, state_.terrain);

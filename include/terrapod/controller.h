@@ -64,7 +64,6 @@ struct ControllerState {
   MovementState movement;              // the movement level's: tokens, steps
   DriveState drive;                    // the driving module's: mode, timers
   DriveCommand driven;                 // the command the movement level executed last
-  double odometry_yaw = 0.0;           // rad the body turned left over its feet, since the start
   double distance_to_reference = 0.0;  // D (eq. 1) of the commanded posture, m^2
 };
 

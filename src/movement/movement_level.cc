@@ -74,7 +74,6 @@ void MovementLevel::Step(const DriveCommand& command, const Posture& feet, Movem
     BeginShift(config_.step_height, config_.step_speed, leg, p,
                Vec3(r.x() - p.x(), robot_.legs[i].joint_count == 3 ? r.y() - p.y() : 0, 0.0));
     if (leg.mode != LegTerrainMode::kShift) leg.mode = LegTerrainMode::kDescend;  // already there
-    ++state.withdrawn_steps;
   }
 
   std::array<bool, kMaxLegs> on_ground{};

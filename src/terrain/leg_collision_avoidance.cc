@@ -13,7 +13,6 @@ void BeginShift(double lift, double speed, LegTerrainState& state, const Vec3& p
   state.shift_remaining = horizontal.norm();
   if (state.shift_remaining < 1e-6) return;
   state.shift_direction = horizontal / state.shift_remaining;
-  state.shift_start_z = p_BF.z();
   state.shift_height = p_BF.z() + lift;
   state.shift_speed = speed;
   state.skip_height = 0.0;

@@ -5,20 +5,11 @@
 
 #include <algorithm>
 
+#include "shipped_scenario.h"
 #include "sim/scenario_runner.h"
-#include "terrapod/io/scenario_file.h"
 
 namespace terrapod::sim {
 namespace {
-
-Scenario Load(const std::string& name) {
-  return LoadScenarioFile(std::string(TERRAPOD_SOURCE_DIR) + "/scenarios/" + name + ".yaml");
-}
-
-std::string Safe(std::string name) {
-  for (char& c : name) c = c == '-' ? '_' : c;
-  return name;
-}
 
 // Eq. 8, V = S / (beta T), checked on flat ground with S, beta and T measured from the gait
 // itself after the first 5 s: S the mean forward travel of a commanded foot from lift-off to
@@ -27,7 +18,7 @@ std::string Safe(std::string name) {
 class SpeedFormula : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(SpeedFormula, MeanSpeedMatchesEquationEight) {
-  const Scenario scenario = Load("walking/flat-" + GetParam());
+  const Scenario scenario = LoadShippedScenario("walking/flat-" + GetParam());
   constexpr double kFrom = 5.0;
   std::array<double, kMaxLegs> lift_x{};
   std::array<bool, kMaxLegs> in_step{};
@@ -80,14 +71,14 @@ TEST_P(SpeedFormula, MeanSpeedMatchesEquationEight) {
 // predicts (reported in issue 5).
 INSTANTIATE_TEST_SUITE_P(Robots, SpeedFormula,
                          ::testing::Values("hexapod3", "genghis2-contacts", "quadruped3"),
-                         [](const auto& info) { return Safe(info.param); });
+                         ParamName());
 
 class Inversion : public ::testing::TestWithParam<std::string> {};
 
 // Forward, then at once backward: one inversion (all tokens exchanged), and the robot walks
 // back at least 3 cm from where it was when the command changed, without falling.
 TEST_P(Inversion, ASuddenBackwardCommandExchangesTheTokensOnceAndTheRobotWalksBack) {
-  const Scenario scenario = Load("walking/inversion-" + GetParam());
+  const Scenario scenario = LoadShippedScenario("walking/inversion-" + GetParam());
   const double t_inversion = scenario.commands.at(1).t;
   double x_at_inversion = 0.0;
   const RunResult r = RunScenario(scenario, [&](const TickView& tick) {
@@ -101,15 +92,14 @@ TEST_P(Inversion, ASuddenBackwardCommandExchangesTheTokensOnceAndTheRobotWalksBa
   EXPECT_LT(r.metrics.displacement.x(), x_at_inversion - 0.03);
 }
 
-INSTANTIATE_TEST_SUITE_P(Robots, Inversion, ::testing::Values("genghis2", "hexapod3"),
-                         [](const auto& info) { return Safe(info.param); });
+INSTANTIATE_TEST_SUITE_P(Robots, Inversion, ::testing::Values("genghis2", "hexapod3"), ParamName());
 
 // Opposite strokes on the two sides turn the robot on the spot, left for turn > 0. The paper's
 // Genghis II turns at about 8 deg/s; with foot switches ours does at least that. (Load-only
 // genghis2 turns at 4.7 deg/s and hexapod3 at 7.6: reported in issue 5, checked here only for
 // direction, staying on the spot and not falling.)
 TEST(TurnOnTheSpot, WithFootSwitchesGenghis2TurnsAtLeastAsFastAsThePapersRobot) {
-  const RunResult r = RunScenario(Load("walking/turn-on-spot-genghis2-contacts"));
+  const RunResult r = RunScenario(LoadShippedScenario("walking/turn-on-spot-genghis2-contacts"));
   RecordProperty("yaw_rate_deg_s", std::to_string((r.metrics.mean_yaw_rate * 57.2958)));
   EXPECT_FALSE(r.metrics.fell);
   EXPECT_GE((r.metrics.mean_yaw_rate * 57.2958), 8.0);
@@ -119,7 +109,7 @@ TEST(TurnOnTheSpot, WithFootSwitchesGenghis2TurnsAtLeastAsFastAsThePapersRobot) 
 class TurnsOnTheSpot : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(TurnsOnTheSpot, LeftWithoutWandering) {
-  const RunResult r = RunScenario(Load("walking/turn-on-spot-" + GetParam()));
+  const RunResult r = RunScenario(LoadShippedScenario("walking/turn-on-spot-" + GetParam()));
   RecordProperty("yaw_rate_deg_s", std::to_string((r.metrics.mean_yaw_rate * 57.2958)));
   EXPECT_FALSE(r.metrics.fell);
   EXPECT_GT((r.metrics.mean_yaw_rate * 57.2958), 3.0);
@@ -127,14 +117,14 @@ TEST_P(TurnsOnTheSpot, LeftWithoutWandering) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Robots, TurnsOnTheSpot, ::testing::Values("genghis2", "hexapod3"),
-                         [](const auto& info) { return Safe(info.param); });
+                         ParamName());
 
 // A wall ahead, the driving module on: both whiskers touch, the robot slows and backs off; a
 // single whisker turns it away (the stroke on the other side shortened). It does not climb
 // the wall (its centre stays 15 cm short of it, 0.20 m being half its length), does not fall,
 // and ends turned away by more than 30 degrees.
 TEST(Driving, AtAWallTheWhiskersMakeGenghis2BackOffAndTurnAway) {
-  const Scenario scenario = Load("driving/wall-genghis2");
+  const Scenario scenario = LoadShippedScenario("driving/wall-genghis2");
   const double wall_x = scenario.terrain.at(0).x;
   double front_most = -1e9;
   DriveState last;

@@ -6,21 +6,12 @@
 
 #include <vector>
 
+#include "shipped_scenario.h"
 #include "sim/scenario_runner.h"
 #include "terrapod/io/robot_file.h"
-#include "terrapod/io/scenario_file.h"
 
 namespace terrapod::sim {
 namespace {
-
-Scenario Load(const std::string& name) {
-  return LoadScenarioFile(std::string(TERRAPOD_SOURCE_DIR) + "/scenarios/" + name + ".yaml");
-}
-
-std::string Safe(std::string name) {
-  for (char& c : name) c = c == '-' ? '_' : c;
-  return name;
-}
 
 // The fraction of steps taken in tripod groups: a leg's step (the time it is off support)
 // counts when both other legs of its tripod (every other leg round the ring) are off support
@@ -72,22 +63,22 @@ TEST_P(TripodGait, EmergesOnSmoothGroundAndResynchronisesAfterMissedContacts) {
   for (const std::string& name :
        {"walking/flat-" + GetParam(), "experiments/missed-contacts-" + GetParam()}) {
     RunResult r;
-    const double fraction = TripodFraction(Load(name), &r);
-    RecordProperty(Safe(name) + "_tripod_fraction", std::to_string(fraction));
+    const double fraction = TripodFraction(LoadShippedScenario(name), &r);
+    RecordProperty(TestNameOf(name) + "_tripod_fraction", std::to_string(fraction));
     EXPECT_FALSE(r.metrics.fell) << name;
     EXPECT_GE(fraction, 0.8) << name;
   }
 }
 
 INSTANTIATE_TEST_SUITE_P(Robots, TripodGait, ::testing::Values("genghis2", "hexapod3"),
-                         [](const auto& info) { return Safe(info.param); });
+                         ParamName());
 
 class RoughGround : public ::testing::TestWithParam<std::string> {};
 
 // Rough random ground (cells up to 2 cm above or below), three seeds: the goal is reached
 // without falling.
 TEST_P(RoughGround, ReachesTheGoalWithoutFalling) {
-  const RunResult r = RunScenario(Load("experiments/" + GetParam()));
+  const RunResult r = RunScenario(LoadShippedScenario("experiments/" + GetParam()));
   RecordProperty("goal_time_s", r.metrics.goal_time ? std::to_string(*r.metrics.goal_time) : "-");
   EXPECT_FALSE(r.metrics.fell);
   EXPECT_TRUE(r.metrics.goal_time.has_value());
@@ -97,11 +88,11 @@ INSTANTIATE_TEST_SUITE_P(Seeds, RoughGround,
                          ::testing::Values("rough-seed1-genghis2", "rough-seed2-genghis2",
                                            "rough-seed3-genghis2", "rough-seed1-hexapod3",
                                            "rough-seed2-hexapod3", "rough-seed3-hexapod3"),
-                         [](const auto& info) { return Safe(info.param); });
+                         ParamName());
 
 // hexapod3 climbs a 10 cm step up, its legs skipping the riser, and reaches the goal beyond.
 TEST(Hexapod3, ClimbsATenCentimetreStepSkippingItsRiser) {
-  const RunResult r = RunScenario(Load("experiments/step-up-10cm-hexapod3"));
+  const RunResult r = RunScenario(LoadShippedScenario("experiments/step-up-10cm-hexapod3"));
   EXPECT_FALSE(r.metrics.fell);
   EXPECT_TRUE(r.metrics.goal_time.has_value());
   int skips = 0;
@@ -112,10 +103,11 @@ TEST(Hexapod3, ClimbsATenCentimetreStepSkippingItsRiser) {
 // A 7 cm obstacle under the left legs (Figure 7): the left legs skip onto it, and the robot
 // reaches the goal beyond it.
 TEST(Hexapod3, ItsLeftLegsClimbASevenCentimetreObstacleSkipping) {
-  const RunResult r = RunScenario(Load("experiments/obstacle-7cm-left-hexapod3"));
+  const RunResult r = RunScenario(LoadShippedScenario("experiments/obstacle-7cm-left-hexapod3"));
   EXPECT_FALSE(r.metrics.fell);
   EXPECT_TRUE(r.metrics.goal_time.has_value());
-  const RobotModel robot = LoadRobotFile(Load("experiments/obstacle-7cm-left-hexapod3").robot_file);
+  const RobotModel robot =
+      LoadRobotFile(LoadShippedScenario("experiments/obstacle-7cm-left-hexapod3").robot_file);
   int left_skips = 0;
   for (int i = 0; i < robot.leg_count; ++i) {
     if (robot.legs[i].p_BM.y() > 0) left_skips += r.metrics.skips[i];

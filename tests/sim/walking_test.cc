@@ -2,8 +2,8 @@
 // check of the movement level (issue 5 holds the paper's walking experiments).
 #include <gtest/gtest.h>
 
+#include "shipped_scenario.h"
 #include "sim/scenario_runner.h"
-#include "terrapod/io/scenario_file.h"
 
 namespace terrapod::sim {
 namespace {
@@ -19,8 +19,7 @@ class WalksOnFlatGround : public ::testing::TestWithParam<std::string> {};
 // still lose contact for hundreds of ticks while the body rocks: recorded and reported in
 // issue 5, not asserted.
 TEST_P(WalksOnFlatGround, AdvancesWithEveryLegSteppingAndNeverTwoNeighboursSwinging) {
-  const Scenario scenario = LoadScenarioFile(std::string(TERRAPOD_SOURCE_DIR) +
-                                             "/scenarios/walking/flat-" + GetParam() + ".yaml");
+  const Scenario scenario = LoadShippedScenario("walking/flat-" + GetParam());
   int swinging_together = 0, off_support_together = 0;
   const RunResult r = RunScenario(scenario, [&](const TickView& tick) {
     const RobotModel& robot = tick.world.robot();
@@ -50,8 +49,7 @@ TEST_P(WalksOnFlatGround, AdvancesWithEveryLegSteppingAndNeverTwoNeighboursSwing
 // recorded, is still negative for a moment: -12.6 cm, reported in issue 5.)
 TEST(WalksOnFlatGroundHexapod3,
      KeepsRuleOneByTheGroundTruthAndWalksAtLeastThreeCentimetresASecond) {
-  const RunResult r = RunScenario(
-      LoadScenarioFile(std::string(TERRAPOD_SOURCE_DIR) + "/scenarios/walking/flat-hexapod3.yaml"));
+  const RunResult r = RunScenario(LoadShippedScenario("walking/flat-hexapod3"));
   RecordProperty("ground_truth_rule1_violations", std::to_string(r.metrics.rule1_violations));
   EXPECT_FALSE(r.metrics.fell);
   EXPECT_LT(r.metrics.rule1_violations, 20);
@@ -68,17 +66,15 @@ TEST(WalksOnFlatGroundHexapod3,
 // fall; and by the ground truth, never two neighbouring feet off the ground.
 TEST(WalksOnFlatGroundQuadruped3, OneLegAtATimeWithTheBodyShiftedFirst) {
   int two_off = 0;
-  const RunResult r = RunScenario(LoadScenarioFile(std::string(TERRAPOD_SOURCE_DIR) +
-                                                   "/scenarios/walking/flat-quadruped3.yaml"),
-                                  [&](const TickView& tick) {
-                                    int off = 0;
-                                    for (int i = 0; i < tick.frame.leg_count; ++i) {
-                                      const LegPhase p = tick.state.phase[i];
-                                      off += p == LegPhase::kLift || p == LegPhase::kTransfer ||
-                                             p == LegPhase::kSkip;
-                                    }
-                                    two_off += off > 1;
-                                  });
+  const RunResult r =
+      RunScenario(LoadShippedScenario("walking/flat-quadruped3"), [&](const TickView& tick) {
+        int off = 0;
+        for (int i = 0; i < tick.frame.leg_count; ++i) {
+          const LegPhase p = tick.state.phase[i];
+          off += p == LegPhase::kLift || p == LegPhase::kTransfer || p == LegPhase::kSkip;
+        }
+        two_off += off > 1;
+      });
   RecordProperty("mean_speed_cm_s", std::to_string(r.metrics.mean_speed * 100));
   if (r.metrics.min_stability_margin) {
     RecordProperty("min_stability_margin_cm",
@@ -93,11 +89,7 @@ TEST(WalksOnFlatGroundQuadruped3, OneLegAtATimeWithTheBodyShiftedFirst) {
 
 INSTANTIATE_TEST_SUITE_P(Robots, WalksOnFlatGround,
                          ::testing::Values("genghis2", "genghis2-contacts", "hexapod3"),
-                         [](const auto& info) {
-                           std::string name = info.param;
-                           for (char& c : name) c = c == '-' ? '_' : c;
-                           return name;
-                         });
+                         ParamName());
 
 }  // namespace
 }  // namespace terrapod::sim

@@ -41,7 +41,6 @@ struct MovementState {
   double last_direction = 0.0;  // sign of the last non-zero speed
   std::array<int, kMaxLegs> steps{};
   int direction_inversions = 0;
-  int withdrawn_steps = 0;  // steps that found no ground and were taken back
   // bias on the balances (x, y) shifting the body over the other feet before a quadruped's step
   Vec6 body_shift = Vec6::Zero();
 };

@@ -30,7 +30,6 @@ struct LegTerrainState {
   // a horizontal move (kShift): its direction (body frame), the distance still to go, and the
   // height the foot travels at
   Vec3 shift_direction = Vec3::Zero();
-  double shift_start_z = 0.0;  // body frame: the foot's height when the move began
   double shift_remaining = 0.0;
   double shift_height = 0.0;
   double shift_speed = 0.0;  // m/s

@@ -125,10 +125,17 @@ void MovementLevel::Step(const DriveCommand& command, const Posture& feet, Movem
       return;  // not over the triangle yet: the balances are still moving the body
     }
   }
+  // The strokes are centred where the terrain level's biases hold the feet: a bias moves the
+  // body by b over its feet, so they stand at reference - b. Centred on the bare reference
+  // instead, a slope adaptation shifting the body back by more than a quarter stroke (going
+  // down a step, say) would leave every foot already at the front of its stroke: no leg would
+  // have anything to step for, and the robot would stop.
+  const Vec6 bias = terrain.slope_bias + terrain.obstacle_bias + terrain.extreme_bias;
+  const Vec3 held(bias[kX], bias[kY], 0.0);
   for (int i = 0; i < n; ++i) {
     if (!on_ground[i] || !state.ring.MayStep(i, on_ground)) continue;
     const double stroke = StrokeOf(i, command);
-    const Vec3& r = robot_.legs[i].p_BF_reference;
+    const Vec3 r = robot_.legs[i].p_BF_reference - held;
     const Vec3& p = feet.p_BF[i];
     // to the front of the stroke (the back when walking backwards), and back to the reference
     // distance from the body

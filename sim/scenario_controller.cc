@@ -61,6 +61,7 @@ ControllerConfig ConfigFor(const Scenario& scenario) {
   ControllerConfig config;
   config.levels = scenario.levels;
   config.terrain = scenario.terrain_level;
+  config.movement = scenario.movement;
   return config;
 }
 

@@ -57,6 +57,10 @@ void Controller::RequestLegShift(int leg, const Vec3& delta) noexcept {
              state_.command.feet.p_BF[leg], delta);
 }
 
+void Controller::ImposeNextStep(std::optional<int> leg) noexcept {
+  movement_.ImposeNextStep(leg.value_or(-1), state_.movement);
+}
+
 void Controller::Seed(const SensorFrame& frame) noexcept {
   // the first command is where the legs are, within their limits
   state_.command.feet.leg_count = robot_.leg_count;

@@ -15,7 +15,7 @@ terrapod_test(posture_tests unit posture/rigid_transform_test.cc posture/posture
   posture/optimal_posture_test.cc posture/balances_test.cc posture/two_joint_balances_test.cc)
 terrapod_test(io_tests unit io/robot_file_test.cc io/scenario_file_test.cc
   io/gait_diagram_test.cc)
-terrapod_test(movement_tests unit movement/token_ring_test.cc)
+terrapod_test(movement_tests unit movement/token_ring_test.cc movement/movement_level_test.cc)
 terrapod_test(drive_tests unit drive/drive_level_test.cc)
 terrapod_test(controller_tests unit controller/controller_test.cc controller/allocation_test.cc)
 terrapod_test(baseline_tests unit baseline/fixed_tripod_test.cc)
@@ -23,13 +23,14 @@ terrapod_test(sim_tests unit sim/terrain_map_test.cc sim/sim_unit_test.cc
   sim/viewer_controls_test.cc sim/bench_report_test.cc sim/bench_runner_test.cc)
 terrapod_test(scenario_tests scenario sim/scenario_run_test.cc sim/terrain_adaptation_test.cc
   sim/walking_test.cc sim/movement_experiments_test.cc sim/paper_experiments_test.cc
-  sim/input_hook_test.cc sim/fixed_tripod_walking_test.cc)
+  sim/input_hook_test.cc sim/fixed_tripod_walking_test.cc sim/token_start_test.cc
+  sim/step_order_test.cc)
 
 # The command line: bad input is one line on stderr and exit status 2.
 set(bad ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad)
 set(expect ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_bad_input.sh)
 foreach(case unknown-key wrong-type unknown-terrain out-of-range missing-robot syntax
-    level-not-built nan)
+    level-not-built nan neighbours-both-tokens)
   add_test(NAME cli.run_rejects.${case}
     COMMAND ${expect} "${case}.yaml" $<TARGET_FILE:terrapod> run ${bad}/${case}.yaml)
   set_tests_properties(cli.run_rejects.${case} PROPERTIES LABELS scenario)

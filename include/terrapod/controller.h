@@ -15,6 +15,7 @@
 #pragma once
 
 #include <array>
+#include <optional>
 
 #include "terrapod/drive/drive_level.h"
 #include "terrapod/model/leg_kinematics.h"
@@ -81,6 +82,12 @@ class Controller {
   // down. Ignored unless the terrain level runs and the leg is supported. Not for the real-time
   // loop's hot path, but it does not allocate either.
   void RequestLegShift(int leg, const Vec3& delta) noexcept;
+
+  // A higher level decides which leg (0-based) steps next, instead of Rule 2: it steps as soon
+  // as Rule 1 lets it, and no other leg starts a step before it; Rule 2 (or the configured
+  // step_order) resumes afterwards. nullopt or a leg out of range withdraws the request.
+  // Effective while the movement level runs.
+  void ImposeNextStep(std::optional<int> leg) noexcept;
 
   // Forget everything: the next tick seeds the command from the sensors again.
   void Reset() noexcept;

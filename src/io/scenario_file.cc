@@ -403,6 +403,130 @@ FixedTripodConfig ReadFixedTripod(const YamlReader& map) {
   return config;
 }
 
+// the movement level's start tokens and imposed step order (1-based legs, as in the paper);
+// they are checked against the robot's neighbour ring, so the robot file is read for them
+
+// The ring as the robot file numbers its legs: "1-3-5-6-4-2".
+std::string RingText(const RobotModel& robot) {
+  std::string text;
+  for (int k = 0; k < robot.leg_count; ++k) {
+    text += (k > 0 ? "-" : "") + std::to_string(robot.neighbour_ring[k] + 1);
+  }
+  return text;
+}
+
+// a 1-based leg number in the file, 0-based in the result
+int ReadLeg(const YamlReader& value, int leg_count) {
+  const int leg = value.AsInt();
+  if (leg < 1 || leg > leg_count) {
+    value.Fail("a leg number from 1 to " + std::to_string(leg_count));
+  }
+  return leg - 1;
+}
+
+// start_both_tokens: the legs that start holding both their tokens, as the holder of each token
+std::array<int, kMaxLegs> ReadBothTokens(const YamlReader& list, const RobotModel& robot) {
+  const int n = robot.leg_count;
+  const std::array<int, kMaxLegs>& ring = robot.neighbour_ring;
+  std::array<int, kMaxLegs> position{};  // of each leg on the ring
+  for (int k = 0; k < n; ++k) position[ring[k]] = k;
+  std::array<int, kMaxLegs> holders{};
+  std::array<bool, kMaxLegs> listed{}, given{};  // per leg, per token
+  for (const YamlReader& entry : list.AsList()) {
+    const int leg = ReadLeg(entry, n);
+    if (listed[leg]) entry.Fail("a leg not listed before");
+    const int k = position[leg];  // its tokens are k - 1 and k
+    for (int neighbour : {ring[(k + n - 1) % n], ring[(k + 1) % n]}) {
+      if (listed[neighbour]) {
+        entry.Fail("a leg that is no ring neighbour of leg " + std::to_string(neighbour + 1) +
+                   " (ring " + RingText(robot) + "; neighbours cannot both hold both tokens)");
+      }
+    }
+    listed[leg] = true;
+    for (int token : {(k + n - 1) % n, k}) {
+      given[token] = true;
+      holders[token] = leg;
+    }
+  }
+  for (int k = 0; k < n; ++k) {
+    if (!given[k]) {
+      list.Fail("legs that between them hold every token (every other leg round the ring " +
+                RingText(robot) +
+                (n % 2 == 1 ? "; an odd ring has none, give start_token_holders)" : ")"));
+    }
+  }
+  return holders;
+}
+
+// start_token_holders: for each token round the ring, the leg holding it
+std::array<int, kMaxLegs> ReadTokenHolders(const YamlReader& list, const RobotModel& robot) {
+  const int n = robot.leg_count;
+  const std::array<int, kMaxLegs>& ring = robot.neighbour_ring;
+  const std::vector<YamlReader> entries = list.AsList();
+  if (static_cast<int>(entries.size()) != n) {
+    list.Fail("a list of " + std::to_string(n) + " legs, the holder of each token round the ring " +
+              RingText(robot) + " (first the token of legs " + std::to_string(ring[0] + 1) +
+              " and " + std::to_string(ring[1 % n] + 1) + ")");
+  }
+  std::array<int, kMaxLegs> holders{};
+  int with_later_leg = 0;
+  for (int k = 0; k < n; ++k) {
+    const int earlier = ring[k], later = ring[(k + 1) % n];
+    holders[k] = ReadLeg(entries[k], n);
+    if (holders[k] != earlier && holders[k] != later) {
+      entries[k].Fail("leg " + std::to_string(earlier + 1) + " or " + std::to_string(later + 1) +
+                      ", the two legs sharing this token");
+    }
+    with_later_leg += holders[k] == later;
+  }
+  if (with_later_leg == 0 || with_later_leg == n) {
+    list.Fail(
+        "a distribution in which some leg holds both its tokens (every token held the "
+        "same way round the ring is a deadlock)");
+  }
+  return holders;
+}
+
+// step_order: the legs in the order imposed on the steps, repeated
+StepOrder ReadStepOrder(const YamlReader& list, const RobotModel& robot) {
+  const int n = robot.leg_count;
+  const std::vector<YamlReader> entries = list.AsList();
+  if (entries.size() > static_cast<std::size_t>(kMaxStepOrder)) {
+    list.Fail("a list of at most " + std::to_string(kMaxStepOrder) + " legs");
+  }
+  StepOrder order;
+  std::array<bool, kMaxLegs> listed{};
+  for (const YamlReader& entry : entries) {
+    const int leg = ReadLeg(entry, n);
+    listed[leg] = true;
+    order.legs[order.length++] = leg;
+  }
+  for (int i = 0; i < n; ++i) {
+    if (!listed[i]) {
+      list.Fail("a list in which every leg from 1 to " + std::to_string(n) + " appears (leg " +
+                std::to_string(i + 1) + " would never step)");
+    }
+  }
+  return order;
+}
+
+MovementConfig ReadMovement(const YamlReader& map, const std::string& robot_file) {
+  map.ExpectKeys({"start_both_tokens", "start_token_holders", "step_order"});
+  MovementConfig config;
+  const YamlReader both = map["start_both_tokens"];
+  const YamlReader holders = map["start_token_holders"];
+  const YamlReader order = map["step_order"];
+  if (both.present() && holders.present()) {
+    holders.Fail("at most one of start_both_tokens and start_token_holders", "both");
+  }
+  if (!both.present() && !holders.present() && !order.present()) return config;
+  const RobotModel robot = LoadRobotFile(robot_file);
+  if (both.present()) config.start_token_holders = ReadBothTokens(both, robot);
+  if (holders.present()) config.start_token_holders = ReadTokenHolders(holders, robot);
+  if (order.present()) config.step_order = ReadStepOrder(order, robot);
+  return config;
+}
+
 }  // namespace
 
 Scenario ParseScenarioYaml(const std::string& text, const std::string& file_name,
@@ -410,7 +534,7 @@ Scenario ParseScenarioYaml(const std::string& text, const std::string& file_name
   const YamlReader root = YamlReader::Parse(text, file_name);
   root.ExpectKeys({"name", "robot", "duration", "seed", "start", "levels", "terrain", "commands",
                    "faults", "goal", "physics", "terrain_level", "leg_moves", "controller",
-                   "fixed_tripod", "difficulty"});
+                   "fixed_tripod", "difficulty", "movement"});
   Scenario scenario;
   scenario.file = file_name;
   const YamlReader name = root["name"];
@@ -441,6 +565,9 @@ Scenario ParseScenarioYaml(const std::string& text, const std::string& file_name
   }
   if (root["leg_moves"].present()) {
     scenario.leg_moves = ReadLegMoves(root["leg_moves"], kMaxLegs);
+  }
+  if (root["movement"].present()) {
+    scenario.movement = ReadMovement(root["movement"], scenario.robot_file);
   }
   if (root["controller"].present()) scenario.controller = ReadController(root["controller"]);
   if (root["fixed_tripod"].present()) {

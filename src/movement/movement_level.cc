@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "terrapod/terrain/leg_collision_avoidance.h"
 
@@ -28,17 +29,63 @@ double MarginInTriangle(const Vec3& a, const Vec3& b, const Vec3& c, const Vec2&
 }  // namespace
 
 MovementLevel::MovementLevel(const RobotModel& robot, const MovementConfig& config)
-    : robot_(robot), config_(config) {}
+    : robot_(robot), config_(config) {
+  const int n = robot_.leg_count;
+  if (config_.start_token_holders) {
+    for (int k = 0; k < n; ++k) {
+      const int leg = (*config_.start_token_holders)[k];
+      if (leg < 0 || leg >= n) throw std::invalid_argument("start_token_holders: no such leg");
+    }
+    TokenRing ring(robot_.neighbour_ring, n);
+    if (!ring.SetHolders(*config_.start_token_holders)) {
+      throw std::invalid_argument(
+          "start_token_holders: each token to a leg sharing it, and some leg holding both");
+    }
+  }
+  const StepOrder& order = config_.step_order;
+  if (order.length < 0 || order.length > kMaxStepOrder) {
+    throw std::invalid_argument("step_order: too long");
+  }
+  if (order.length > 0) {
+    std::array<bool, kMaxLegs> listed{};
+    for (int k = 0; k < order.length; ++k) {
+      if (order.legs[k] < 0 || order.legs[k] >= n) {
+        throw std::invalid_argument("step_order: no such leg");
+      }
+      listed[order.legs[k]] = true;
+    }
+    // a leg left out would never step, and the body would drag it to its limits
+    for (int i = 0; i < n; ++i) {
+      if (!listed[i]) throw std::invalid_argument("step_order: every leg must appear");
+    }
+  }
+}
 
 MovementState MovementLevel::InitialState() const noexcept {
   MovementState state;
   state.ring = TokenRing(robot_.neighbour_ring, robot_.leg_count);
-  if (robot_.leg_count % 2 == 0) {
+  if (config_.start_token_holders) {
+    state.ring.SetHolders(*config_.start_token_holders);  // checked by the constructor
+  } else if (robot_.leg_count % 2 == 0) {
     std::array<bool, kMaxLegs> every_other{};
     for (int k = 0; k < robot_.leg_count; k += 2) every_other[robot_.neighbour_ring[k]] = true;
     state.ring.GiveBothTokensTo(every_other);
   }
   return state;
+}
+
+void MovementLevel::ImposeNextStep(int leg, MovementState& state) const noexcept {
+  if (leg >= 0 && leg < robot_.leg_count) {
+    state.imposed_next = leg;
+  } else {
+    state.imposed_next.reset();
+  }
+}
+
+std::optional<int> MovementLevel::ImposedLeg(const MovementState& state) const noexcept {
+  if (state.imposed_next) return state.imposed_next;
+  if (config_.step_order.length > 0) return config_.step_order.legs[state.order_position];
+  return std::nullopt;
 }
 
 double MovementLevel::StrokeOf(int leg, const DriveCommand& command) const noexcept {
@@ -52,6 +99,13 @@ double MovementLevel::StrokeOf(int leg, const DriveCommand& command) const noexc
 void MovementLevel::Step(const DriveCommand& command, const Posture& feet, MovementState& state,
                          TerrainState& terrain) const noexcept {
   const int n = robot_.leg_count;
+  // an imposition that cannot be met (a state not made by InitialState) is dropped
+  if (state.imposed_next && (*state.imposed_next < 0 || *state.imposed_next >= n)) {
+    state.imposed_next.reset();
+  }
+  if (state.order_position < 0 || state.order_position >= config_.step_order.length) {
+    state.order_position = 0;
+  }
   const double speed = std::isfinite(command.speed) ? command.speed : 0.0;
   // a sudden inversion of direction: every leg hands back its tokens, so the legs that had
   // begun a step are the ones to move again (the paper's Figure 6)
@@ -91,7 +145,8 @@ void MovementLevel::Step(const DriveCommand& command, const Posture& feet, Movem
     for (int i = 0; i < n; ++i) {
       if (!on_ground[i]) return;  // a leg is up: hold the shift, start nothing
     }
-    int next = -1;
+    const std::optional<int> imposed = ImposedLeg(state);
+    int next = imposed ? *imposed : -1;
     for (int i = 0; i < n && next < 0; ++i) {
       if (state.ring.MayStep(i, on_ground)) next = i;
     }
@@ -125,28 +180,50 @@ void MovementLevel::Step(const DriveCommand& command, const Posture& feet, Movem
       return;  // not over the triangle yet: the balances are still moving the body
     }
   }
+  if (ImposedLeg(state)) {
+    // an imposed sequence: its legs one after the other, each as soon as Rule 1 lets it; no
+    // other leg steps meanwhile (at most n starts a tick, as legs with nothing to step for
+    // only pass their tokens)
+    for (int started = 0; started < n; ++started) {
+      const std::optional<int> leg = ImposedLeg(state);
+      if (!leg || !on_ground[*leg] || !state.ring.NeighboursOnGround(*leg, on_ground)) break;
+      if (StartStep(*leg, command, feet, state, terrain)) on_ground[*leg] = false;
+      if (state.imposed_next) {
+        state.imposed_next.reset();
+      } else {
+        state.order_position = (state.order_position + 1) % config_.step_order.length;
+      }
+      if (one_at_a_time) break;
+    }
+    return;
+  }
   for (int i = 0; i < n; ++i) {
     if (!on_ground[i] || !state.ring.MayStep(i, on_ground)) continue;
-    const double stroke = StrokeOf(i, command);
-    const Vec3& r = robot_.legs[i].p_BF_reference;
-    const Vec3& p = feet.p_BF[i];
-    // to the front of the stroke (the back when walking backwards), and back to the reference
-    // distance from the body
-    const Vec3 delta(r.x() + stroke / 2 - p.x(),
-                     robot_.legs[i].joint_count == 3 ? r.y() - p.y() : 0, 0.0);
-    if (delta.norm() < std::max(std::abs(stroke) / 4, kSmallestStep)) {
-      // nothing to step for (the foot is where the step would put it): the leg passes its
-      // tokens on without lifting, or its neighbours would wait for it for ever
-      state.ring.Stepped(i);
-      continue;
-    }
-    BeginShift(config_.step_height, config_.step_speed, terrain.legs[i], p, delta);
-    terrain.legs[i].stepping = true;
-    state.ring.Stepped(i);
+    if (!StartStep(i, command, feet, state, terrain)) continue;
     on_ground[i] = false;
-    ++state.steps[i];
     if (one_at_a_time) break;
   }
+}
+
+bool MovementLevel::StartStep(int leg, const DriveCommand& command, const Posture& feet,
+                              MovementState& state, TerrainState& terrain) const noexcept {
+  const double stroke = StrokeOf(leg, command);
+  const Vec3& r = robot_.legs[leg].p_BF_reference;
+  const Vec3& p = feet.p_BF[leg];
+  // to the front of the stroke (the back when walking backwards), and back to the reference
+  // distance from the body
+  const Vec3 delta(r.x() + stroke / 2 - p.x(),
+                   robot_.legs[leg].joint_count == 3 ? r.y() - p.y() : 0, 0.0);
+  state.ring.Stepped(leg);
+  if (delta.norm() < std::max(std::abs(stroke) / 4, kSmallestStep)) {
+    // nothing to step for (the foot is where the step would put it): the leg passes its
+    // tokens on without lifting, or its neighbours would wait for it for ever
+    return false;
+  }
+  BeginShift(config_.step_height, config_.step_speed, terrain.legs[leg], p, delta);
+  terrain.legs[leg].stepping = true;
+  ++state.steps[leg];
+  return true;
 }
 
 }  // namespace terrapod

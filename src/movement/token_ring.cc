@@ -22,6 +22,19 @@ void TokenRing::SetHolder(int token, bool to_later_leg) noexcept {
   holder_[token] = ring_[(token + (to_later_leg ? 1 : 0)) % leg_count_];
 }
 
+bool TokenRing::SetHolders(const std::array<int, kMaxLegs>& holders) noexcept {
+  for (int k = 0; k < leg_count_; ++k) {
+    if (holders[k] != ring_[k] && holders[k] != ring_[(k + 1) % leg_count_]) return false;
+  }
+  const std::array<int, kMaxLegs> before = holder_;
+  holder_ = holders;
+  if (Deadlocked()) {
+    holder_ = before;
+    return false;
+  }
+  return true;
+}
+
 bool TokenRing::GiveBothTokensTo(const std::array<bool, kMaxLegs>& legs) noexcept {
   std::array<int, kMaxLegs> holder{};
   std::array<bool, kMaxLegs> given{};
@@ -45,19 +58,23 @@ bool TokenRing::HoldsBothTokens(int leg) const noexcept {
   return holder_[tokens[0]] == leg && holder_[tokens[1]] == leg;
 }
 
-bool TokenRing::MayStep(int leg, const std::array<bool, kMaxLegs>& on_ground) const noexcept {
-  if (!HoldsBothTokens(leg)) return false;
+bool TokenRing::NeighboursOnGround(int leg,
+                                   const std::array<bool, kMaxLegs>& on_ground) const noexcept {
   for (int neighbour : Neighbours(leg)) {
     if (!on_ground[neighbour]) return false;
   }
   return true;
 }
 
+bool TokenRing::MayStep(int leg, const std::array<bool, kMaxLegs>& on_ground) const noexcept {
+  return HoldsBothTokens(leg) && NeighboursOnGround(leg, on_ground);
+}
+
 void TokenRing::Stepped(int leg) noexcept {
   const std::array<int, 2> tokens = TokensOf(leg);
   const std::array<int, 2> neighbours = Neighbours(leg);
-  if (holder_[tokens[0]] == leg) holder_[tokens[0]] = neighbours[0];
-  if (holder_[tokens[1]] == leg) holder_[tokens[1]] = neighbours[1];
+  holder_[tokens[0]] = neighbours[0];
+  holder_[tokens[1]] = neighbours[1];
 }
 
 void TokenRing::ExchangeAll() noexcept {

@@ -563,5 +563,69 @@ TEST(ScenarioFileRejects, AnUnknownControllerOrBadGaitOrDifficulty) {
   EXPECT_TRUE(RejectsAt(kMinimal + "difficulty: 2.5\n", 3, "difficulty"));
 }
 
+// the movement level's start tokens and imposed step order (genghis2's ring: 1-3-5-6-4-2)
+
+TEST(ScenarioFile, TheMovementStartAndStepOrderAreReadAsTheRingHasThem) {
+  const Scenario plain = Parse(kMinimal);
+  EXPECT_FALSE(plain.movement.start_token_holders);
+  EXPECT_EQ(plain.movement.step_order.length, 0);
+
+  const Scenario both = Parse(kMinimal +
+                              "movement: {start_both_tokens: [2, 3, 6], "
+                              "step_order: [6, 4, 2, 5, 3, 1, 6]}\n");
+  // tokens 1-3 and 3-5 with leg 3, 5-6 and 6-4 with leg 6, 4-2 and 2-1 with leg 2 (0-based)
+  ASSERT_TRUE(both.movement.start_token_holders);
+  const std::array<int, kMaxLegs> tripod{2, 2, 5, 5, 1, 1};
+  for (int k = 0; k < 6; ++k) EXPECT_EQ((*both.movement.start_token_holders)[k], tripod[k]) << k;
+  const std::vector<int> order = {5, 3, 1, 4, 2, 0, 5};
+  ASSERT_EQ(both.movement.step_order.length, 7);
+  for (int k = 0; k < 7; ++k) EXPECT_EQ(both.movement.step_order.legs[k], order[k]) << k;
+
+  const Scenario holders =
+      Parse(kMinimal + "movement:\n  start_token_holders: [3, 5, 6, 4, 2, 2]\n");
+  ASSERT_TRUE(holders.movement.start_token_holders);
+  const std::array<int, kMaxLegs> wave{2, 4, 5, 3, 1, 1};
+  for (int k = 0; k < 6; ++k) EXPECT_EQ((*holders.movement.start_token_holders)[k], wave[k]) << k;
+}
+
+TEST(ScenarioFileRejects, MovementTokensAndStepOrdersTheRobotCannotUse) {
+  const std::string m = kMinimal + "movement:\n";  // its keys on line 4
+  EXPECT_TRUE(
+      RejectsAt(m + "  start_both_tokens: [1, 4, 7]\n", 4, "movement.start_both_tokens[2]"));
+  EXPECT_TRUE(RejectsAt(m + "  start_both_tokens: [1, 1]\n", 4, "movement.start_both_tokens[1]"));
+  const std::string neighbours = m + "  start_both_tokens: [1, 3, 6]\n";
+  EXPECT_TRUE(RejectsAt(neighbours, 4, "movement.start_both_tokens[1]"));
+  EXPECT_NE(RejectionOf(neighbours).find("ring neighbour of leg 1 (ring 1-3-5-6-4-2;"),
+            std::string::npos)
+      << RejectionOf(neighbours);
+  EXPECT_TRUE(RejectsAt(m + "  start_both_tokens: [1, 4]\n", 4, "movement.start_both_tokens"));
+  EXPECT_TRUE(RejectsAt(m + "  start_both_tokens: 1\n", 4, "movement.start_both_tokens"));
+
+  const std::string short_list = m + "  start_token_holders: [3, 5, 6]\n";
+  EXPECT_TRUE(RejectsAt(short_list, 4, "movement.start_token_holders"));
+  EXPECT_NE(RejectionOf(short_list).find("expected a list of 6 legs"), std::string::npos)
+      << RejectionOf(short_list);
+  EXPECT_TRUE(RejectsAt(m + "  start_token_holders: [3, 5, 6, 4, 2, 5]\n", 4,
+                        "movement.start_token_holders[5]"));  // token 2-1 to leg 5
+  EXPECT_TRUE(RejectsAt(m + "  start_token_holders: [3, 5, 6, 4, 2, 0]\n", 4,
+                        "movement.start_token_holders[5]"));
+  EXPECT_TRUE(RejectsAt(m + "  start_token_holders: [3, 5, 6, 4, 2, 1]\n", 4,
+                        "movement.start_token_holders"));  // every token the same way: deadlock
+  EXPECT_TRUE(
+      RejectsAt(m + "  start_both_tokens: [1, 4, 5]\n  start_token_holders: [3, 5, 6, 4, 2, 2]\n",
+                5, "movement.start_token_holders"));
+
+  const std::string missing = m + "  step_order: [1, 2, 3]\n";
+  EXPECT_TRUE(RejectsAt(missing, 4, "movement.step_order"));
+  EXPECT_NE(RejectionOf(missing).find("leg 4 would never step"), std::string::npos)
+      << RejectionOf(missing);
+  EXPECT_TRUE(RejectsAt(m + "  step_order: [1, 2, 3, 4, 5, 6, 7]\n", 4, "movement.step_order[6]"));
+  std::string too_long = m + "  step_order: [1, 2, 3, 4, 5, 6";
+  for (int k = 6; k < kMaxStepOrder + 1; ++k) too_long += ", 1";
+  EXPECT_TRUE(RejectsAt(too_long + "]\n", 4, "movement.step_order"));
+  EXPECT_TRUE(RejectsAt(m + "  order: [1]\n", 4, "movement.order"));
+  EXPECT_TRUE(RejectsAt(kMinimal + "movement: [1, 4, 5]\n", 3, "movement"));
+}
+
 }  // namespace
 }  // namespace terrapod

@@ -186,6 +186,37 @@ TEST(TokenRing, GivingBothTokensNeedsNonNeighboursCoveringTheRing) {
   EXPECT_FALSE(ring.GiveBothTokensTo(partial));
 }
 
+TEST(TokenRing, SetHoldersTakesOnlyLegsSharingEachTokenAndNoDeadlock) {
+  const RobotModel robot = testing::ShippedRobot("hexapod3");  // ring 1-3-5-6-4-2
+  TokenRing ring(robot.neighbour_ring, robot.leg_count);
+  const std::array<int, kMaxLegs> wave = {2, 4, 5, 3, 1, 1};  // winding 4: only leg 2 holds both
+  ASSERT_TRUE(ring.SetHolders(wave));
+  for (int k = 0; k < robot.leg_count; ++k) EXPECT_EQ(ring.Holder(k), wave[k]);
+  EXPECT_EQ(ring.Winding(), 4);
+  EXPECT_FALSE(ring.SetHolders({0, 4, 5, 3, 1, 5}));  // token 2-1 to leg 6
+  EXPECT_FALSE(ring.SetHolders({2, 4, 5, 3, 1, 0}));  // every token with the later leg
+  for (int k = 0; k < robot.leg_count; ++k) EXPECT_EQ(ring.Holder(k), wave[k]) << "changed";
+}
+
+// An imposed step of a leg holding only one of its tokens: both end with its neighbours, so each
+// pair's token is with the leg that stepped less recently. The winding changes by 2.
+TEST(TokenRing, AnImposedStepLeavesBothTokensWithTheNeighbours) {
+  const RobotModel robot = testing::ShippedRobot("genghis2");  // ring 1-3-5-6-4-2
+  TokenRing ring(robot.neighbour_ring, robot.leg_count);
+  std::array<bool, kMaxLegs> tripod{};
+  tripod[0] = tripod[3] = tripod[4] = true;  // legs 1, 4, 5
+  ASSERT_TRUE(ring.GiveBothTokensTo(tripod));
+  ring.Stepped(0);  // leg 1 steps by Rule 2: token 1-3 goes to leg 3; 3-5 is with leg 5
+  ASSERT_EQ(ring.Holder(0), 2);
+  ASSERT_EQ(ring.Holder(1), 4);
+  ASSERT_EQ(ring.Winding(), 0);
+  ring.Stepped(2);  // leg 3 is made to step
+  EXPECT_EQ(ring.Holder(0), 0);
+  EXPECT_EQ(ring.Holder(1), 4);
+  EXPECT_EQ(ring.Winding(), -2);
+  EXPECT_FALSE(ring.Deadlocked());
+}
+
 TEST(TokenRing, TheRotationalDistributionIsADeadlockThatIsBroken) {
   const RobotModel robot = testing::ShippedRobot("genghis2");
   TokenRing ring(robot.neighbour_ring, robot.leg_count);  // every token with the later leg

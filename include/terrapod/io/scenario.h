@@ -110,6 +110,9 @@ struct Scenario {
   PhysicsSettings physics;
   TerrainConfig terrain_level;     // which terrain mechanisms run (when the terrain level does)
   std::vector<LegMove> leg_moves;  // sorted by t
+  // the movement level's initial tokens and imposed step order (its other settings are the
+  // defaults); checked against the robot's neighbour ring on load
+  MovementConfig movement;
   ControllerKind controller = ControllerKind::kTerrapod;
   FixedTripodConfig fixed_tripod;  // the baseline's gait, when it is the controller
   std::optional<int> difficulty;   // 1 (easy) to 5 (hard): the grade in a course family

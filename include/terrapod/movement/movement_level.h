@@ -2,10 +2,11 @@
 // heading control").
 //
 // Reads:  the drive command (speed, turn), which legs are supported (from the terrain level),
-//         the commanded feet.
-// Writes: steps: for a supported leg that Rules 1 and 2 let step (TokenRing), a horizontal move
-//         of its foot to the front of its stroke, lifted by step_height, carried out by the
-//         terrain level (which skips obstacles and lowers the foot until it finds support);
+//         the commanded feet, the leg a higher level imposes to step next.
+// Writes: steps: for a supported leg that Rules 1 and 2 let step (TokenRing), or Rule 1 and the
+//         imposed order, a horizontal move of its foot to the front of its stroke, lifted by
+//         step_height, carried out by the terrain level (which skips obstacles and lowers the
+//         foot until it finds support);
 //         the token ring; step and inversion counts. A step whose foothold search fails is
 //         withdrawn: the foot goes back to its reference foothold.
 //
@@ -15,9 +16,17 @@
 // Speed comes from the stroke length (eq. 8), turning from
 // different strokes on the two sides (eqs. 9, 10), walking backwards from a reversed stroke, and
 // a sudden inversion of direction from exchanging every token.
+//
+// The step sequence may be decided by a higher level instead ("Rule 2 will be used as a
+// default"): a single imposed step (ImposeNextStep) or a cyclic order in the configuration
+// (step_order). While one is imposed, only its next leg may step, as soon as Rule 1 lets it (it
+// and both its neighbours on the ground); the tokens are handed on as for any step, so Rule 2
+// takes over cleanly when the imposition ends. The initial token distribution can be configured
+// too (start_token_holders): a non-zero winding gives a gait other than the tripod.
 #pragma once
 
 #include <array>
+#include <optional>
 
 #include "terrapod/model/robot_model.h"
 #include "terrapod/movement/token_ring.h"
@@ -27,6 +36,14 @@
 
 namespace terrapod {
 
+inline constexpr int kMaxStepOrder = 4 * kMaxLegs;
+
+// A step sequence imposed instead of Rule 2: legs (0-based), repeated cyclically.
+struct StepOrder {
+  std::array<int, kMaxStepOrder> legs{};
+  int length = 0;  // 0: nothing imposed, Rule 2 decides
+};
+
 struct MovementConfig {
   double stroke = 0.06;        // m, stroke length S at full speed
   double step_height = 0.025;  // m, how high a stepping foot is lifted
@@ -34,6 +51,12 @@ struct MovementConfig {
   // Quadrupeds: how far inside the triangle of the other three feet the body must be before a
   // leg lifts (m).
   double quadruped_margin = 0.015;
+  // The token distribution to start from: for each token k (the one between ring[k] and
+  // ring[k + 1] of the robot's neighbour ring) the leg (0-based) holding it; one of the two
+  // legs sharing it, and some leg holding both. Unset: every other leg holds both its tokens.
+  std::optional<std::array<int, kMaxLegs>> start_token_holders;
+  // Imposed for the whole run; every leg must appear in it.
+  StepOrder step_order;
 };
 
 struct MovementState {
@@ -43,15 +66,27 @@ struct MovementState {
   int direction_inversions = 0;
   // bias on the balances (x, y) shifting the body over the other feet before a quadruped's step
   Vec6 body_shift = Vec6::Zero();
+  // the leg a higher level asked to step next (ImposeNextStep), until it has stepped
+  std::optional<int> imposed_next;
+  int order_position = 0;  // the entry of MovementConfig::step_order to step next
 };
 
 class MovementLevel {
  public:
+  // Throws std::invalid_argument for a start_token_holders or step_order this robot cannot use
+  // (a leg it does not have, a token given to a leg that does not share it, a deadlock, a leg
+  // missing from the order).
   MovementLevel(const RobotModel& robot, const MovementConfig& config);
 
-  // The state to start from: tokens in a distribution of zero winding, from which a tripod gait
-  // emerges (every other leg round the ring holds both its tokens: legs 1, 4, 5 of a hexapod).
+  // The state to start from: the configured distribution, or by default one of zero winding
+  // from which a tripod gait emerges (every other leg round the ring holds both its tokens:
+  // legs 1, 4, 5 of a hexapod).
   MovementState InitialState() const noexcept;
+
+  // A higher level decides that `leg` (0-based) steps next, before the configured order or Rule
+  // 2 let any other leg step; it steps as soon as Rule 1 allows. A leg out of range withdraws
+  // the request.
+  void ImposeNextStep(int leg, MovementState& state) const noexcept;
 
   // One tick: starts the steps the rules allow. `terrain` is the terrain level's state (a step
   // is a kShift move there).
@@ -62,6 +97,13 @@ class MovementLevel {
   double StrokeOf(int leg, const DriveCommand& command) const noexcept;
 
  private:
+  // The leg imposed to step next: the single imposed step first, then the configured order.
+  std::optional<int> ImposedLeg(const MovementState& state) const noexcept;
+  // Starts the step of a supported leg: a lifted move to the front of its stroke, or, with
+  // nothing to step for, the tokens passed on without lifting. Returns true if it lifted.
+  bool StartStep(int leg, const DriveCommand& command, const Posture& feet, MovementState& state,
+                 TerrainState& terrain) const noexcept;
+
   RobotModel robot_;
   MovementConfig config_;
 };

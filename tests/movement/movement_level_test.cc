@@ -1,0 +1,227 @@
+// The movement level on an abstract robot: every foot at its reference and supported, a step
+// keeps its leg off the ground for a set number of ticks, then the leg is down again. What is
+// checked: the configured start tokens, the step order a higher level imposes (followed, with
+// Rule 1 kept), and Rule 2 taking over from a consistent token ring afterwards.
+#include "terrapod/movement/movement_level.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <random>
+#include <stdexcept>
+#include <vector>
+
+#include "test_robots.h"
+
+namespace terrapod {
+namespace {
+
+constexpr DriveCommand kAhead{.speed = 1.0, .turn = 0.0};
+
+struct AbstractWalk {
+  AbstractWalk(const RobotModel& robot, const MovementConfig& config,
+               std::vector<int> air_ticks = {})
+      : robot(robot),
+        level(robot, config),
+        state(level.InitialState()),
+        feet(ReferencePosture(robot)),
+        air_ticks(std::move(air_ticks)) {
+    if (this->air_ticks.empty()) this->air_ticks.assign(robot.leg_count, 30);
+    for (int i = 0; i < robot.leg_count; ++i) terrain.legs[i].support = Support::kLoaded;
+  }
+
+  // One tick: the legs whose time is up land, then the movement level runs.
+  void Tick() {
+    const int n = robot.leg_count;
+    for (int i = 0; i < n; ++i) {
+      if (air[i] > 0 && --air[i] == 0) {
+        terrain.legs[i].mode = LegTerrainMode::kSupport;
+        terrain.legs[i].stepping = false;
+      }
+    }
+    const std::array<int, kMaxLegs> before = state.steps;
+    level.Step(kAhead, feet, state, terrain);
+    for (int i = 0; i < n; ++i) {
+      if (state.steps[i] == before[i]) continue;
+      EXPECT_EQ(terrain.legs[i].mode, LegTerrainMode::kShift) << "leg " << i + 1;
+      starts.push_back(i);
+      last_start[i] = tick;
+      air[i] = air_ticks[i];
+    }
+    for (int i = 0; i < n; ++i) {
+      for (int neighbour : state.ring.Neighbours(i)) {
+        neighbours_up_together += air[i] > 0 && air[neighbour] > 0;
+      }
+    }
+    ++tick;
+  }
+  void Run(int ticks) {
+    for (int k = 0; k < ticks; ++k) Tick();
+  }
+
+  RobotModel robot;
+  MovementLevel level;
+  MovementState state;
+  TerrainState terrain;
+  Posture feet;
+  std::vector<int> air_ticks;       // how long each leg's step keeps it off the ground
+  std::array<int, kMaxLegs> air{};  // ticks still off the ground
+  std::array<long, kMaxLegs> last_start{};
+  std::vector<int> starts;  // the legs in the order their steps began
+  int neighbours_up_together = 0;
+  long tick = 1;
+};
+
+StepOrder OrderOf(const std::vector<int>& legs_1_based) {
+  StepOrder order;
+  for (int leg : legs_1_based) order.legs[order.length++] = leg - 1;
+  return order;
+}
+
+// The classic wave gait, rear to front on the right (6, 4, 2) then on the left (5, 3, 1): 2 is
+// followed by 5, which is no ring neighbour of it, so no token distribution gives this order.
+const std::vector<int> kWave = {6, 4, 2, 5, 3, 1};
+
+TEST(MovementLevel, AnImposedOrderIsFollowedWithRule1Kept) {
+  const RobotModel robot = testing::ShippedRobot("hexapod3");
+  MovementConfig config;
+  config.step_order = OrderOf(kWave);
+  std::mt19937 rng(3);
+  std::uniform_int_distribution<int> duration(15, 60);
+  for (int sample = 0; sample < 5; ++sample) {
+    std::vector<int> air(robot.leg_count, 30);
+    if (sample > 0) {
+      for (int& a : air) a = duration(rng);
+    }
+    AbstractWalk walk(robot, config, air);
+    walk.Run(2000);
+    ASSERT_GE(walk.starts.size(), 30u) << "sample " << sample;
+    for (std::size_t k = 0; k < walk.starts.size(); ++k) {
+      ASSERT_EQ(walk.starts[k] + 1, kWave[k % kWave.size()])
+          << "step " << k << " sample " << sample;
+    }
+    EXPECT_EQ(walk.neighbours_up_together, 0) << "sample " << sample;
+  }
+}
+
+TEST(MovementLevel, WhileAnImposedLegWaitsForItsNeighboursNoOtherLegSteps) {
+  const RobotModel robot = testing::ShippedRobot("hexapod3");  // ring 1-3-5-6-4-2
+  AbstractWalk walk(robot, MovementConfig{}, {10, 30, 30, 10, 60, 30});
+  walk.Tick();  // the tripod start: legs 1, 4, 5 step
+  ASSERT_EQ(walk.starts, (std::vector<int>{0, 3, 4}));
+  walk.level.ImposeNextStep(5, walk.state);  // leg 6, between legs 5 and 4
+  while (std::max(walk.air[3], walk.air[4]) > 1) {
+    walk.Tick();
+    ASSERT_EQ(walk.starts.size(), 3u) << "a leg started while leg 6 waits for legs 4 and 5";
+  }
+  // Rule 2 alone would have let leg 2 step since legs 1 and 4 landed
+  EXPECT_TRUE(walk.state.ring.MayStep(1, {true, true, true, true, false, true}));
+  walk.Tick();  // leg 5 lands: leg 6 steps, alone
+  ASSERT_EQ(walk.starts.size(), 4u);
+  EXPECT_EQ(walk.starts.back(), 5);
+  EXPECT_FALSE(walk.state.imposed_next);
+  walk.Tick();  // Rule 2 again: legs 2 and 3 hold both their tokens, their neighbours are down
+  EXPECT_EQ(walk.starts, (std::vector<int>{0, 3, 4, 5, 1, 2}));
+  EXPECT_EQ(walk.neighbours_up_together, 0);
+}
+
+// Each token is held by the one of its two legs that stepped less recently: what Rule 2 reads.
+// Imposed steps keep it so, whoever held the tokens, and Rule 2 resumes from there.
+TEST(MovementLevel, AfterImposedStepsTheTokensStillSayWhichNeighbourSteppedLast) {
+  for (const char* name : {"hexapod3", "genghis2"}) {
+    const RobotModel robot = testing::ShippedRobot(name);
+    const int n = robot.leg_count;
+    std::mt19937 rng(11);
+    std::uniform_int_distribution<int> leg(0, n - 1), duration(15, 45);
+    std::vector<int> air(n);
+    for (int& a : air) a = duration(rng);
+    AbstractWalk walk(robot, MovementConfig{}, air);
+    auto check_tokens = [&] {
+      for (int k = 0; k < n; ++k) {
+        const int a = robot.neighbour_ring[k], b = robot.neighbour_ring[(k + 1) % n];
+        if (walk.last_start[a] == 0 || walk.last_start[b] == 0) continue;  // not both stepped
+        const int least_recent = walk.last_start[a] < walk.last_start[b] ? a : b;
+        ASSERT_EQ(walk.state.ring.Holder(k), least_recent) << name << " token " << k;
+      }
+      ASSERT_FALSE(walk.state.ring.Deadlocked()) << name;
+    };
+    for (int tick = 0; tick < 3000; ++tick) {
+      if (tick % 40 == 0 && tick < 1500) walk.level.ImposeNextStep(leg(rng), walk.state);
+      walk.Tick();
+      check_tokens();
+    }
+    // Rule 2 alone for the second half: neighbours alternate and every leg keeps stepping
+    const std::size_t from = walk.starts.size();
+    walk.Run(4000);
+    std::array<int, kMaxLegs> count{};
+    for (int i = 0; i < n; ++i) {
+      for (int neighbour : walk.state.ring.Neighbours(i)) {
+        int last = -1;
+        for (std::size_t s = from; s < walk.starts.size(); ++s) {
+          const int l = walk.starts[s];
+          if (l != i && l != neighbour) continue;
+          EXPECT_NE(l, last) << name << ": legs " << i + 1 << " and " << neighbour + 1;
+          last = l;
+        }
+      }
+    }
+    for (std::size_t s = from; s < walk.starts.size(); ++s) ++count[walk.starts[s]];
+    for (int i = 0; i < n; ++i) EXPECT_GE(count[i], 10) << name << " leg " << i + 1;
+    EXPECT_EQ(walk.neighbours_up_together, 0) << name;
+  }
+}
+
+TEST(MovementLevel, AnOutOfRangeImpositionWithdrawsTheRequest) {
+  const RobotModel robot = testing::ShippedRobot("hexapod3");
+  const MovementLevel level(robot, MovementConfig{});
+  MovementState state = level.InitialState();
+  level.ImposeNextStep(2, state);
+  EXPECT_EQ(state.imposed_next, 2);
+  level.ImposeNextStep(robot.leg_count, state);
+  EXPECT_FALSE(state.imposed_next);
+}
+
+// Winding +4 on a hexapod (n - 2): only leg 2 holds both its tokens, and a single step runs
+// round the ring 1-3-5-6-4-2 backwards, one leg at a time, for ever.
+TEST(MovementLevel, StartsFromTheConfiguredTokens) {
+  const RobotModel robot = testing::ShippedRobot("hexapod3");
+  MovementConfig config;
+  config.start_token_holders = std::array<int, kMaxLegs>{2, 4, 5, 3, 1, 1};  // 3 5 6 4 2 2
+  AbstractWalk walk(robot, config);
+  EXPECT_EQ(walk.state.ring.Winding(), 4);
+  for (int k = 0; k < robot.leg_count; ++k) {
+    EXPECT_EQ(walk.state.ring.Holder(k), (*config.start_token_holders)[k]);
+  }
+  walk.Run(1500);
+  const std::vector<int> backwards = {2, 4, 6, 5, 3, 1};
+  ASSERT_GE(walk.starts.size(), 30u);
+  for (std::size_t k = 0; k < walk.starts.size(); ++k) {
+    ASSERT_EQ(walk.starts[k] + 1, backwards[k % backwards.size()]) << "step " << k;
+  }
+  EXPECT_EQ(walk.state.ring.Winding(), 4);
+}
+
+TEST(MovementLevel, RefusesAStartOrAnOrderTheRobotCannotUse) {
+  const RobotModel robot = testing::ShippedRobot("hexapod3");
+  auto with_holders = [](std::array<int, kMaxLegs> holders) {
+    MovementConfig config;
+    config.start_token_holders = holders;
+    return config;
+  };
+  auto with_order = [](const std::vector<int>& legs) {
+    MovementConfig config;
+    config.step_order = OrderOf(legs);
+    return config;
+  };
+  // token 1-3 given to leg 5
+  EXPECT_THROW(MovementLevel(robot, with_holders({4, 4, 5, 3, 1, 1})), std::invalid_argument);
+  // every token with the later leg: nobody holds both, a deadlock
+  EXPECT_THROW(MovementLevel(robot, with_holders({2, 4, 5, 3, 1, 0})), std::invalid_argument);
+  EXPECT_THROW(MovementLevel(robot, with_holders({2, 4, 5, 3, 1, 9})), std::invalid_argument);
+  EXPECT_THROW(MovementLevel(robot, with_order({1, 2, 3, 4, 5})), std::invalid_argument);
+  EXPECT_THROW(MovementLevel(robot, with_order({1, 2, 3, 4, 5, 6, 7})), std::invalid_argument);
+  EXPECT_NO_THROW(MovementLevel(robot, with_order({1, 2, 3, 4, 5, 6, 1})));
+}
+
+}  // namespace
+}  // namespace terrapod

@@ -59,6 +59,15 @@ TEST(Hexapod3, ClimbsATenCentimetreStepSkippingItsRiser) {
   EXPECT_GT(skips, 0);
 }
 
+// hexapod3 walks down a 10 cm step and reaches the goal beyond. The slope adaptation shifts the
+// body back as it tips forward over the edge; the strokes follow that shift, or no leg would
+// have anything left to step for and the robot would stop at the edge.
+TEST(Hexapod3, WalksDownATenCentimetreStep) {
+  const RunResult r = RunScenario(LoadShippedScenario("experiments/step-down-10cm-hexapod3"));
+  EXPECT_FALSE(r.metrics.fell);
+  EXPECT_TRUE(r.metrics.goal_time.has_value());
+}
+
 // A 7 cm obstacle under the left legs (Figure 7): the left legs skip onto it, and the robot
 // reaches the goal beyond it.
 TEST(Hexapod3, ItsLeftLegsClimbASevenCentimetreObstacleSkipping) {

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "terrapod/posture/posture_distance.h"
+#include "terrapod/posture/rigid_transform.h"
 #include "terrapod/terrain/leg_collision_avoidance.h"
 
 namespace terrapod {
@@ -109,6 +110,11 @@ JointTargets Controller::Step(const SensorFrame& frame, const DriveCommand& comm
     }
     state_.last_balance =
         balances_.Step(state_.command, state_.posture_bias, state_.supporting, dt, height_free);
+    // the ground a stepping foot left moves in the body frame as the supporting feet do
+    for (int i = 0; i < robot_.leg_count; ++i) {
+      LegTerrainState& leg = state_.terrain.legs[i];
+      if (leg.stepping) leg.step_origin = Transform(state_.last_balance.step, leg.step_origin);
+    }
   }
   state_.distance_to_reference = Distance(state_.command.feet, balances_.reference());
 

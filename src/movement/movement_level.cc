@@ -110,20 +110,31 @@ void MovementLevel::Step(const DriveCommand& command, const Posture& feet, Movem
   // a sudden inversion of direction: every leg hands back its tokens, so the legs that had
   // begun a step are the ones to move again (the paper's Figure 6)
   const double direction = speed > 0 ? 1.0 : (speed < 0 ? -1.0 : 0.0);
+  bool inverted = false;
   if (direction != 0.0) {
     if (state.last_direction != 0.0 && direction != state.last_direction) {
       state.ring.ExchangeAll();
       ++state.direction_inversions;
+      inverted = true;
     }
     state.last_direction = direction;
   }
 
-  // a step whose foothold search found no ground is withdrawn: the foot goes back above its
-  // reference foothold and comes down there (the drive level counts the failures)
+  // A step is undone when its foothold search found no ground, and, at an inversion, while
+  // its foot is still on the way to the new foothold or searching for one (Figure 6: the legs
+  // that had begun a step return to their previous positions; a search beyond a cliff's edge
+  // ends). A foot already coming down on its new foothold finishes its step. The foot goes back
+  // above the foothold it left, ground known to bear it, and comes down there (the drive level
+  // counts the failures). Not the reference foothold: at a cliff's edge that can be over the
+  // void.
   for (int i = 0; i < n; ++i) {
     LegTerrainState& leg = terrain.legs[i];
-    if (leg.mode != LegTerrainMode::kFailed || !leg.stepping) continue;
-    const Vec3& r = robot_.legs[i].p_BF_reference;
+    if (!leg.stepping) continue;
+    const bool under_way = leg.mode == LegTerrainMode::kShift || leg.searching ||
+                           leg.mode == LegTerrainMode::kSearch;
+    if (leg.mode != LegTerrainMode::kFailed && !(inverted && under_way)) continue;
+    leg.searching = false;
+    const Vec3& r = leg.step_origin;
     const Vec3& p = feet.p_BF[i];
     BeginShift(config_.step_height, config_.step_speed, leg, p,
                Vec3(r.x() - p.x(), robot_.legs[i].joint_count == 3 ? r.y() - p.y() : 0, 0.0));
@@ -228,6 +239,7 @@ bool MovementLevel::StartStep(int leg, const DriveCommand& command, const Postur
   }
   BeginShift(config_.step_height, config_.step_speed, terrain.legs[leg], p, delta);
   terrain.legs[leg].stepping = true;
+  terrain.legs[leg].step_origin = p;
   ++state.steps[leg];
   return true;
 }

@@ -31,7 +31,7 @@ struct DriveConfig {
   double blocked_patience = 1.5;     // s of both whiskers before backing off
   double back_off_time = 3.0;        // s walking backwards
   int cliff_failures = 2;            // failed searches of leading legs that mean a cliff ...
-  double cliff_window = 20.0;        // s: ... within this long of each other
+  double cliff_window = 60.0;        // s: ... within this long of each other
   double cliff_back_time = 4.0;      // s walking back from a cliff
   double cliff_turn = 1.5708;        // rad turned on the spot after walking back
   double cliff_turn_timeout = 40.0;  // s: give up turning (a leg stuck, the odometry lost)

@@ -37,6 +37,9 @@ struct LegTerrainState {
   int skips = 0;             // skipping manoeuvres, since the start
   bool at_highest = false;   // a skip found the leg as high as it goes
   bool stepping = false;     // the move is a step of the movement level, until the foot is down
+  // body frame: the foothold the step left, kept where that ground is as the body moves on, so
+  // a step that finds no ground can be undone onto ground known to bear the foot
+  Vec3 step_origin = Vec3::Zero();
   bool lifting = false;      // a move's foot still rising to its travel height
 };
 

@@ -39,10 +39,11 @@ tune-baseline: configure
 	cmake --build $(BUILD) -j $(JOBS) --target tune_fixed_tripod
 	$(BUILD)/bench/tune_fixed_tripod $(JOBS)
 
-# only the command, not the tests: a fresh machine gets to the demo sooner
-demo: configure
-	cmake --build $(BUILD) -j $(JOBS) --target terrapod
-	@scripts/demo $(BUILD)/apps/terrapod/terrapod out/demo
+# only the command, not the tests, and in the Release build of `make bench` (no debug info):
+# a fresh machine gets to the demo sooner
+demo: deps $(RELEASE)/build.ninja
+	cmake --build $(RELEASE) -j $(JOBS) --target terrapod
+	@scripts/demo $(RELEASE)/apps/terrapod/terrapod out/demo
 
 format:
 	clang-format -i $$(git ls-files '*.h' '*.cc')

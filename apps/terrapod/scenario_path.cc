@@ -1,7 +1,8 @@
 #include "scenario_path.h"
 
+#include <algorithm>
 #include <filesystem>
-#include <regex>
+#include <string_view>
 
 #include "terrapod/io/input_error.h"
 
@@ -16,14 +17,22 @@ std::string ResolveScenarioPath(const std::string& name_or_path) {
                    "no such file");
 }
 
+namespace {
+// 1 to 5 decimal digits; by hand, since <regex> made this file four times slower to build
+bool IsPixelCount(std::string_view s) {
+  return !s.empty() && s.size() <= 5 &&
+         std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; });
+}
+}  // namespace
+
 void ParseSize(const std::string& option, const std::string& text, int& width, int& height) {
-  std::smatch m;
-  static const std::regex kSize("([0-9]{1,5})x([0-9]{1,5})");
-  if (!std::regex_match(text, m, kSize)) {
+  const std::size_t x = text.find('x');
+  if (x == std::string::npos || !IsPixelCount(std::string_view(text).substr(0, x)) ||
+      !IsPixelCount(std::string_view(text).substr(x + 1))) {
     throw InputError(option, "", "WIDTHxHEIGHT in pixels, such as 640x480", text);
   }
-  width = std::stoi(m[1]);
-  height = std::stoi(m[2]);
+  width = std::stoi(text.substr(0, x));
+  height = std::stoi(text.substr(x + 1));
 }
 
 }  // namespace terrapod::cli

@@ -1,7 +1,9 @@
 # One leg (leg 1, front left) over a hole more than 12 cm deep: the paper's robot accommodated
-# a depth of more than 12 cm. This model of Genghis II does not yet: with its legs 10 cm long
-# from mounts 2 cm above the belly, the foot cannot reach 13 cm below the rim unless the body
-# tips into the hole (see hole-8cm-under-leg-genghis2.yaml for what it does reach).
+# a depth of more than 12 cm. With the dimensions the paper gives (legs about 10 cm, 8 cm of
+# body clearance with the legs vertical) a foot reaches only 8 cm below the belly, so this
+# model cannot put the foot down at the bottom (pinned by the geometry test in
+# tests/sim/terrain_adaptation_test.cc; hole-8cm-under-leg-genghis2.yaml is what it reaches).
+# What it does: the leg searches, finds the rim's wall, and the robot stays up.
 name: hole-under-leg-genghis2
 robot: genghis2
 duration: 15

@@ -2,9 +2,14 @@
 // scenarios in scenarios/terrain-adaptation/ (ctest label "scenario").
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <string>
+
 #include "sim/run_metrics.h"
 #include "sim/scenario_runner.h"
+#include "terrapod/io/robot_file.h"
 #include "terrapod/io/scenario_file.h"
+#include "terrapod/model/leg_kinematics.h"
 
 namespace terrapod::sim {
 namespace {
@@ -95,8 +100,51 @@ TEST(TerrainAdaptationHexapod3, APushedLegEndsOnTheFarSideOfTheBoxOnTheGround) {
   EXPECT_EQ(o.feet_down_at_end, o.result.metrics.leg_count);
 }
 
-// One leg over a 13 cm deep hole (hexapod3; genghis2's legs cannot reach that deep, see the
-// scenario file).
+// How far below the underside of the body a foot reaches: the deepest hole under one leg the
+// robot can put that foot down in while its body stays above the rim (joint ranges sampled
+// every half degree).
+double ReachBelowBelly(const std::string& robot_file) {
+  const RobotModel robot =
+      LoadRobotFile(std::string(TERRAPOD_SOURCE_DIR) + "/robots/" + robot_file + ".yaml");
+  const LegModel& leg = robot.legs[0];
+  constexpr double kStep = 0.5 * 3.14159265358979323846 / 180;
+  double lowest = 0.0;
+  JointAngles q{};
+  for (q[1] = leg.joints[1].min_angle; q[1] <= leg.joints[1].max_angle; q[1] += kStep) {
+    if (leg.joint_count == 2) {
+      lowest = std::min(lowest, ForwardKinematics(leg, q).z());
+      continue;
+    }
+    for (q[2] = leg.joints[2].min_angle; q[2] <= leg.joints[2].max_angle; q[2] += kStep) {
+      lowest = std::min(lowest, ForwardKinematics(leg, q).z());
+    }
+  }
+  return -lowest - robot.body.size.z() / 2;
+}
+
+// The paper's Genghis II accommodated a hole more than 12 cm deep under one leg. With the
+// dimensions the paper gives (legs about 10 cm, 8 cm of clearance with the legs vertical) a
+// foot reaches only 8 cm below the body, so no controller can do it with this model: the
+// 8 cm hole above is its test, and a 13 cm hole is hexapod3's. This pins the geometry, so a
+// model change that makes the deeper hole possible shows up here.
+TEST(TerrainAdaptationGeometry, Genghis2ReachesEightCentimetresBelowItsBellyHexapod3MoreThan12) {
+  RecordProperty("genghis2_reach_m", std::to_string(ReachBelowBelly("genghis2")));
+  RecordProperty("hexapod3_reach_m", std::to_string(ReachBelowBelly("hexapod3")));
+  EXPECT_NEAR(ReachBelowBelly("genghis2"), 0.08, 0.002);
+  EXPECT_GT(ReachBelowBelly("hexapod3"), 0.12);
+}
+
+// genghis2 with one leg over the 13 cm hole it cannot reach the bottom of: as over any hole too
+// deep, the leg searches, and the robot stays up, its body clear of the ground.
+TEST(TerrainAdaptationGenghis2, OverAThirteenCentimetreHoleTheLegSearchesAndTheRobotStaysUp) {
+  const Outcome o = RunExperiment("hole-under-leg-genghis2");
+  EXPECT_FALSE(o.result.metrics.fell);
+  EXPECT_TRUE(o.leg1_searched);
+  EXPECT_GT(o.clearance_at_end, 0.02);
+}
+
+// One leg over a 13 cm deep hole (hexapod3; genghis2's legs cannot reach that deep, see
+// above).
 TEST(TerrainAdaptationHexapod3, OneLegOverAThirteenCentimetreHoleSettlesOnAllFeet) {
   ExpectSettledOnAllFeet(RunExperiment("hole-under-leg-hexapod3"), 15.0);
 }

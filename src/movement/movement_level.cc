@@ -219,13 +219,17 @@ void MovementLevel::Step(const DriveCommand& command, const Posture& feet, Movem
 bool MovementLevel::StartStep(int leg, const DriveCommand& command, const Posture& feet,
                               MovementState& state, TerrainState& terrain) const noexcept {
   const double stroke = StrokeOf(leg, command);
-  // The stroke is centred where the terrain level's biases hold the foot: a bias moves the
-  // body by b over its feet, so they stand at reference - b. Centred on the bare reference
-  // instead, a slope adaptation shifting the body back by more than a quarter stroke (going
-  // down a step, say) would leave every foot already at the front of its stroke: no leg would
-  // have anything to step for, and the robot would stop.
+  // The terrain level's biases move the body by b over its feet, so they stand at
+  // reference - b. Walking forward with the body held back (b < 0: going down a step or a
+  // slope), the stroke moves forward with the feet: on the bare reference, a shift back of more
+  // than a quarter stroke would leave every foot already at the front of its stroke, no leg
+  // would have anything to step for, and the robot would stop. With the body shifted forward
+  // (climbing) the stroke stays: moved back, the front legs would no longer reach over a riser.
+  // Walking backwards it stays too (backing off a wall, the robot turned away less with it).
   const Vec6 bias = terrain.slope_bias + terrain.obstacle_bias + terrain.extreme_bias;
-  const Vec3 r = robot_.legs[leg].p_BF_reference - Vec3(bias[kX], bias[kY], 0.0);
+  const double walking = stroke > 0 ? 1.0 : (stroke < 0 ? -1.0 : 0.0);
+  const double held_ahead = walking > 0 ? std::max(0.0, -bias[kX]) : 0.0;
+  const Vec3 r = robot_.legs[leg].p_BF_reference + Vec3(held_ahead, 0.0, 0.0);
   const Vec3& p = feet.p_BF[leg];
   // to the front of the stroke (the back when walking backwards), and back to the reference
   // distance from the body

@@ -7,8 +7,10 @@
 //         imposed order, a horizontal move of its foot to the front of its stroke, lifted by
 //         step_height, carried out by the terrain level (which skips obstacles and lowers the
 //         foot until it finds support);
-//         the token ring; step and inversion counts. A step whose foothold search fails is
-//         withdrawn: the foot goes back to its reference foothold.
+//         the token ring; step and inversion counts. A step whose foothold search fails, or
+//         one still under way at an inversion, is undone: the foot goes back to the foothold
+//         it left. Walking forward, the strokes move ahead with feet the terrain level's biases
+//         hold ahead (the body shifted back).
 //
 // The body's advance is not commanded here: the x balance moves the supporting feet back as the
 // stepping feet move forward. A four-legged robot follows a stricter rule: one

@@ -7,9 +7,8 @@
 
 #include "sim/run_metrics.h"
 #include "sim/scenario_runner.h"
-#include "terrapod/io/robot_file.h"
 #include "terrapod/io/scenario_file.h"
-#include "terrapod/model/leg_kinematics.h"
+#include "test_robots.h"
 
 namespace terrapod::sim {
 namespace {
@@ -103,9 +102,8 @@ TEST(TerrainAdaptationHexapod3, APushedLegEndsOnTheFarSideOfTheBoxOnTheGround) {
 // How far below the underside of the body a foot reaches: the deepest hole under one leg the
 // robot can put that foot down in while its body stays above the rim (joint ranges sampled
 // every half degree).
-double ReachBelowBelly(const std::string& robot_file) {
-  const RobotModel robot =
-      LoadRobotFile(std::string(TERRAPOD_SOURCE_DIR) + "/robots/" + robot_file + ".yaml");
+double ReachBelowBelly(const std::string& robot_name) {
+  const RobotModel robot = testing::ShippedRobot(robot_name);
   const LegModel& leg = robot.legs[0];
   constexpr double kStep = 0.5 * 3.14159265358979323846 / 180;
   double lowest = 0.0;

@@ -1,6 +1,6 @@
 // The closed loop in the simulator (sensors, controller with posture and terrain levels, servos
-// and physics) for genghis2 on rough terrain, against bare mj_step on the same model. Targets: at least 50 times real time
-// on one core, and the controller under 5% of the time of a physics step.
+// and physics) for genghis2 on rough terrain, against bare mj_step on the same model. Targets: at
+// least 50 times real time on one core, and the controller under 5% of the time of a physics step.
 #include <benchmark/benchmark.h>
 
 #include "sim/scenario_runner.h"
@@ -15,8 +15,7 @@ namespace {
 
 // the rough-ground scenario, with every level the controller has so far
 Scenario RoughScenario() {
-  Scenario s =
-      LoadScenarioFile(std::string(TERRAPOD_SOURCE_DIR) + "/scenarios/terrain/rough.yaml");
+  Scenario s = LoadScenarioFile(std::string(TERRAPOD_SOURCE_DIR) + "/scenarios/terrain/rough.yaml");
   s.levels.terrain = true;
   return s;
 }
@@ -35,8 +34,8 @@ struct SettledWorld {
 void BM_BareMjStep(benchmark::State& state) {
   SettledWorld w;
   for (auto _ : state) mj_step(w.world.model(), w.world.data());
-  state.counters["sim_s_per_s"] =
-      benchmark::Counter(state.iterations() * w.world.model()->opt.timestep, benchmark::Counter::kIsRate);
+  state.counters["sim_s_per_s"] = benchmark::Counter(
+      state.iterations() * w.world.model()->opt.timestep, benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_BareMjStep);
 

@@ -26,10 +26,9 @@ nlohmann::json ToJson(const RunResult& r) {
     skips.push_back(m.skips[i]);
   }
   // a margin of -infinity (no foot down) is not JSON: say null
-  const nlohmann::json margin =
-      m.min_stability_margin && std::isfinite(*m.min_stability_margin)
-          ? nlohmann::json(*m.min_stability_margin)
-          : nlohmann::json(nullptr);
+  const nlohmann::json margin = m.min_stability_margin && std::isfinite(*m.min_stability_margin)
+                                    ? nlohmann::json(*m.min_stability_margin)
+                                    : nlohmann::json(nullptr);
   return {
       {"scenario", r.scenario},
       {"robot", r.robot},

@@ -11,6 +11,11 @@ namespace {
 using Vec2 = Eigen::Vector2d;
 constexpr double kSmallestStep = 0.01;  // m: a foot this close to its target does not step
 
+// a foothold search under way (one that has failed is undone or given up, and waits no more)
+bool LooksForGround(const LegTerrainState& leg) {
+  return leg.searching || leg.mode == LegTerrainMode::kSearch;
+}
+
 // signed distance of point q from the edges of the triangle a, b, c (horizontal): positive
 // inside
 double MarginInTriangle(const Vec3& a, const Vec3& b, const Vec3& c, const Vec2& q) {
@@ -130,8 +135,8 @@ void MovementLevel::Step(const DriveCommand& command, const Posture& feet, Movem
   for (int i = 0; i < n; ++i) {
     LegTerrainState& leg = terrain.legs[i];
     if (!leg.stepping) continue;
-    const bool under_way = leg.mode == LegTerrainMode::kShift || leg.searching ||
-                           leg.mode == LegTerrainMode::kSearch;
+    const bool under_way =
+        leg.mode == LegTerrainMode::kShift || leg.searching || leg.mode == LegTerrainMode::kSearch;
     if (leg.mode != LegTerrainMode::kFailed && !(inverted && under_way)) continue;
     leg.searching = false;
     const Vec3& r = leg.step_origin;
@@ -141,6 +146,12 @@ void MovementLevel::Step(const DriveCommand& command, const Posture& feet, Movem
     if (leg.mode != LegTerrainMode::kShift) leg.mode = LegTerrainMode::kDescend;  // already there
   }
 
+  // While a leg looks for supporting ground, no step begins (the paper's only delays are those
+  // of legs looking for ground): the others stepping on would carry the body on toward, say, a
+  // cliff's edge that the searching leg has found no ground beyond.
+  for (int i = 0; i < n; ++i) {
+    if (LooksForGround(terrain.legs[i])) return;
+  }
   std::array<bool, kMaxLegs> on_ground{};
   // on the ground: supporting, and read as loaded (not merely not known to be off the ground,
   // as every leg is before the robot has landed)

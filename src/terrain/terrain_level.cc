@@ -53,7 +53,8 @@ Vec6 TerrainLevel::Step(const SensorFrame& frame, double dt, PostureCommand& com
     for (int j : robot.Neighbours(i)) neighbour_stepping |= state.legs[j].stepping;
     switch (s.mode) {
       case LegTerrainMode::kSearch:
-        MoveToSearchPosition(leg, levers_[i], config_, dt, s, q, p);
+        MoveToSearchPosition(leg, levers_[i], config_, dt, ForwardKinematics(leg, frame.q[i]), s, q,
+                             p);
         break;
       case LegTerrainMode::kShift:
         ShiftLeg(leg, levers_[i], config_, dt, ForwardKinematics(leg, frame.q[i]), s, q, p);

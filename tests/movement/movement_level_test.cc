@@ -125,6 +125,26 @@ TEST(MovementLevel, WhileAnImposedLegWaitsForItsNeighboursNoOtherLegSteps) {
   EXPECT_EQ(walk.neighbours_up_together, 0);
 }
 
+// The paper's only delays are those of legs looking for ground: while one searches, no leg
+// begins a step, not even one far from it on the ring; the gait resumes when the search ends.
+TEST(MovementLevel, NoStepBeginsWhileALegSearchesForAFoothold) {
+  const RobotModel robot = testing::ShippedRobot("hexapod3");  // ring 1-3-5-6-4-2
+  AbstractWalk walk(robot, MovementConfig{}, {10, 10, 10, 10, 10, 10});
+  walk.Tick();  // the tripod start: legs 1, 4, 5 step
+  ASSERT_EQ(walk.starts, (std::vector<int>{0, 3, 4}));
+  walk.air[0] = 0;  // leg 1 found no ground where its step ended: it searches
+  walk.terrain.legs[0].mode = LegTerrainMode::kSearch;
+  walk.terrain.legs[0].searching = true;
+  walk.Run(100);  // legs 4 and 5 land; 2, 3 and 6 would be free to step but for the search
+  EXPECT_EQ(walk.starts.size(), 3u);
+  walk.terrain.legs[0].mode = LegTerrainMode::kSupport;  // ground found
+  walk.terrain.legs[0].searching = false;
+  walk.terrain.legs[0].stepping = false;
+  walk.Tick();
+  EXPECT_EQ(walk.starts, (std::vector<int>{0, 3, 4, 1, 2, 5}));
+  EXPECT_EQ(walk.neighbours_up_together, 0);
+}
+
 // Each token is held by the one of its two legs that stepped less recently: what Rule 2 reads.
 // Imposed steps keep it so, whoever held the tokens, and Rule 2 resumes from there.
 TEST(MovementLevel, AfterImposedStepsTheTokensStillSayWhichNeighbourSteppedLast) {

@@ -10,7 +10,8 @@
 //         the token ring; step and inversion counts. A step whose foothold search fails, or
 //         one still under way at an inversion, is undone: the foot goes back to the foothold
 //         it left. Walking forward with the body held back by the terrain level's biases, the
-//         strokes move ahead with the feet.
+//         strokes move ahead with the feet. No step begins while a leg is searching for a
+//         foothold.
 //
 // The body's advance is not commanded here: the x balance moves the supporting feet back as the
 // stepping feet move forward. A four-legged robot follows a stricter rule: one

@@ -30,9 +30,12 @@ void NextSearchPosition(const LegModel& leg, const TerrainConfig& config,
                         LegTerrainState& state) noexcept;
 
 // One tick of moving toward the current exploratory position; when there, the leg descends
-// again (mode kDescend, searching).
+// again (mode kDescend, searching). `measured` is where the foot is (body frame, from the joint
+// sensors): a foot that lags its command across by more than collision_lag has met something,
+// and the position is given up for the next one. Either way the command is brought back over
+// the real foot before the descent, so the foot does not press against what stopped it.
 void MoveToSearchPosition(const LegModel& leg, const JointAngleLevers& levers,
-                          const TerrainConfig& config, double dt, LegTerrainState& state,
-                          JointAngles& q, Vec3& p_BF) noexcept;
+                          const TerrainConfig& config, double dt, const Vec3& measured,
+                          LegTerrainState& state, JointAngles& q, Vec3& p_BF) noexcept;
 
 }  // namespace terrapod

@@ -40,7 +40,7 @@ struct LegTerrainState {
   // body frame: the foothold the step left, kept where that ground is as the body moves on, so
   // a step that finds no ground can be undone onto ground known to bear the foot
   Vec3 step_origin = Vec3::Zero();
-  bool lifting = false;      // a move's foot still rising to its travel height
+  bool lifting = false;  // a move's foot still rising to its travel height
 };
 
 struct TerrainState {

@@ -35,7 +35,8 @@ INSTANTIATE_TEST_SUITE_P(Robots, TripodGait, ::testing::Values("genghis2", "hexa
 class RoughGround : public ::testing::TestWithParam<std::string> {};
 
 // Rough random ground (cells up to 2 cm above or below), three seeds: the goal is reached
-// without falling.
+// without falling. hexapod3 also over cells up to 4 cm above or below (8 cm peak to peak, most
+// of its 10 cm standing height), three seeds.
 TEST_P(RoughGround, ReachesTheGoalWithoutFalling) {
   const RunResult r = RunScenario(LoadShippedScenario("experiments/" + GetParam()));
   RecordProperty("goal_time_s", r.metrics.goal_time ? std::to_string(*r.metrics.goal_time) : "-");
@@ -46,7 +47,9 @@ TEST_P(RoughGround, ReachesTheGoalWithoutFalling) {
 INSTANTIATE_TEST_SUITE_P(Seeds, RoughGround,
                          ::testing::Values("rough-seed1-genghis2", "rough-seed2-genghis2",
                                            "rough-seed3-genghis2", "rough-seed1-hexapod3",
-                                           "rough-seed2-hexapod3", "rough-seed3-hexapod3"),
+                                           "rough-seed2-hexapod3", "rough-seed3-hexapod3",
+                                           "rough-4cm-seed1-hexapod3", "rough-4cm-seed2-hexapod3",
+                                           "rough-4cm-seed3-hexapod3"),
                          ParamName());
 
 // hexapod3 climbs a 10 cm step up, its legs skipping the riser, and reaches the goal beyond.

@@ -1,6 +1,7 @@
 // Eq. 9, the radius of the body's path when the two sides stroke differently,
 // rho = Ly (Sr + Sl) / (Sr - Sl), checked on flat ground (scenarios/walking/turn-radius-*.yaml:
-// speed 0.7, turn 0.3, so the right legs stroke longer and the robot turns left).
+// speed 0.7, turn 0.3, so the right legs stroke longer and the robot turns left; and for
+// genghis2-contacts also a wider curve, speed 0.8 and turn 0.2).
 //
 // Measured after the first 5 s, from the gait itself: Sr and Sl the mean forward travel of the
 // right and left commanded feet from lift-off to touch-down (body frame), Ly the mean distance
@@ -11,7 +12,9 @@
 // stand Ly from its x-z plane; here they stand at different distances (hexapod3: 16.6 cm for
 // the corner feet, 25 cm for the middle ones), taken at their mean, and they slip a little as
 // the body turns. And rho depends on Sr - Sl, only 1.4 to 1.7 cm here: a 2 mm bias in a
-// measured stroke moves rho by 12 to 15%.
+// measured stroke moves rho by 12 to 15%. On the wider curve hexapod3's measured Sr - Sl is only
+// 0.6 cm and its path is 35% tighter than eq. 9 says, beyond the tolerance: not asserted, see
+// docs/walking-experiments.md.
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
@@ -123,7 +126,9 @@ TEST_P(TurningRadius, PathRadiusMatchesEquationNine) {
   EXPECT_NEAR(m.path.radius, m.Predicted(), 0.25 * m.Predicted());
 }
 
-INSTANTIATE_TEST_SUITE_P(Robots, TurningRadius, ::testing::Values("hexapod3", "genghis2-contacts"),
+INSTANTIATE_TEST_SUITE_P(Robots, TurningRadius,
+                         ::testing::Values("hexapod3", "genghis2-contacts",
+                                           "wide-genghis2-contacts"),
                          ParamName());
 
 }  // namespace

@@ -78,8 +78,8 @@ TEST_P(FootholdSearch, AFootStoppedOnTheWayGivesThePositionUpAndIsNotPressedOn) 
   const Vec3 d = OffsetDirection(s.state);
   double pressed = 0.0;  // how far the command ever led the stopped foot
   for (int tick = 0; tick < 1000 && s.state.search_index == 1; ++tick) {
-    MoveToSearchPosition(s.leg, s.levers, s.config, kDt, StoppedAlong(s.p, start, d), s.state,
-                         s.q, s.p);
+    MoveToSearchPosition(s.leg, s.levers, s.config, kDt, StoppedAlong(s.p, start, d), s.state, s.q,
+                         s.p);
     pressed = std::max(pressed, (s.p - start).dot(d));
   }
   EXPECT_EQ(s.state.search_index, 2) << "the next position is tried";
@@ -94,8 +94,8 @@ TEST_P(FootholdSearch, AFootStoppedAtEveryPositionEndsTheSearchAsFailed) {
   const Vec3 start = s.p;
   for (int tick = 0; tick < 100000 && s.state.mode == LegTerrainMode::kSearch; ++tick) {
     const Vec3 d = OffsetDirection(s.state);
-    MoveToSearchPosition(s.leg, s.levers, s.config, kDt, StoppedAlong(s.p, start, d), s.state,
-                         s.q, s.p);
+    MoveToSearchPosition(s.leg, s.levers, s.config, kDt, StoppedAlong(s.p, start, d), s.state, s.q,
+                         s.p);
   }
   EXPECT_EQ(s.state.mode, LegTerrainMode::kFailed);
   EXPECT_EQ(s.state.foothold_failures, 1);

@@ -2,12 +2,13 @@
 // lowest position without support searches around that position with progressively wider
 // horizontal movements until it finds ground, and after a bounded search reports failure.
 //
-// Reads:  the leg's state (where the search began, how far it got).
+// Reads:  the leg's state (where the search began, how far it got), where the foot really is.
 // Writes: the leg's commanded foot, lifted and moved to the next exploratory position, from
 //         which ground accommodation lowers it again; the failure count.
 //
 // Exploratory positions alternate forward and back (and, for 3-joint legs, outward), each
-// search_step farther than the one before: +1, -1, out 1, +2, -2, out 2, ... steps.
+// search_step farther than the one before: +1, -1, out 1, +2, -2, out 2, ... steps. One the
+// foot is stopped on the way to (the face below a cliff's edge, a riser) counts as tried.
 #pragma once
 
 #include "terrapod/model/leg_kinematics.h"

@@ -13,6 +13,8 @@ namespace {
 
 constexpr double kGravity = 9.81;
 constexpr double kAbyssFloor = -kCliffDepth - 0.5;  // catches whatever falls off the terrain
+constexpr double kSkirt = 50.0;       // m the ground goes on beyond the height field, every way
+constexpr double kSkirtStep = 0.005;  // m: edge heights this close share one skirt box
 
 std::string Num(double v) {
   char text[32];
@@ -59,7 +61,8 @@ void WriteLeg(std::ostringstream& x, const RobotModel& robot, int i) {
       << "\"/>\n";
     x << in << "<geom name=\"leg" << i << "_geom" << j << "\" type=\"capsule\" fromto=\"0 0 0 "
       << Num(link.length) << " 0 0\" size=\"" << Num(link.radius)
-      << "\" contype=\"4\" conaffinity=\"5\" condim=\"3\"/>\n";
+      << "\" contype=\"4\" conaffinity=\"" << (j == leg.joint_count - 1 ? 13 : 5)  // 8: skirts
+      << "\" condim=\"3\"/>\n";
     if (j == leg.joint_count - 1) {
       x << in << "<site name=\"leg" << i << "_foot\" pos=\"" << Num(link.length)
         << " 0 0\" type=\"sphere\" size=\"" << Num(1.8 * link.radius) << "\"/>\n";
@@ -100,12 +103,51 @@ void WriteBodySensorsSites(std::ostringstream& x, const RobotModel& robot) {
   }
 }
 
+// The ground beyond the height field, as boxes carrying its edge heights outward, so a robot
+// that walks farther than the field reaches does not fall off the world. Every bounded feature
+// lies inside the field with a margin, so out there the ground changes only along x, with the
+// features that span all y: one box on each x side, and on each y side a box per run of equal
+// height along the edge (a step, a ditch; a slope in 5 mm steps). They collide (bit 8) with
+// the feet's links and the body only: every box is tested against every geom it may touch at
+// every step, which costs, and out there the ground is met by feet or the belly.
+void WriteSkirts(std::ostringstream& x, const HfieldLayout& hf) {
+  const auto& b = hf.bounds;
+  const auto box = [&x](double x0, double x1, double y0, double y1, double top) {
+    if (top <= kAbyssFloor + 1e-3) return;  // the abyss floor is there already
+    x << "    <geom type=\"box\" group=\"2\" pos=\""
+      << Vec((x0 + x1) / 2, (y0 + y1) / 2, (top + kAbyssFloor) / 2) << "\" size=\""
+      << Vec((x1 - x0) / 2, (y1 - y0) / 2, (top - kAbyssFloor) / 2)
+      << "\" contype=\"8\" conaffinity=\"0\" rgba=\"0.55 0.5 0.42 1\"/>\n";
+  };
+  const auto height = [&hf](int row, int col) {
+    return static_cast<double>(hf.heights[static_cast<std::size_t>(row) * hf.cols + col]);
+  };
+  const int middle = hf.rows / 2;
+  box(b.x_min - kSkirt, b.x_min, b.y_min - kSkirt, b.y_max + kSkirt, height(middle, 0));
+  box(b.x_max, b.x_max + kSkirt, b.y_min - kSkirt, b.y_max + kSkirt, height(middle, hf.cols - 1));
+  const double dx = (b.x_max - b.x_min) / (hf.cols - 1);
+  for (const int row : {0, hf.rows - 1}) {
+    const double y0 = row == 0 ? b.y_min - kSkirt : b.y_max;
+    const double y1 = row == 0 ? b.y_min : b.y_max + kSkirt;
+    int first = 0;
+    for (int col = 1; col <= hf.cols; ++col) {
+      if (col < hf.cols && std::abs(height(row, col) - height(row, first)) < kSkirtStep) continue;
+      // samples first .. col - 1, each standing for the ground within dx / 2 of it
+      const double x0 = std::max(b.x_min, b.x_min + (first - 0.5) * dx);
+      const double x1 = std::min(b.x_max, b.x_min + (col - 0.5) * dx);
+      box(x0, x1, y0, y1, height(row, first));
+      first = col;
+    }
+  }
+}
+
 void WriteTerrain(std::ostringstream& x, const TerrainMap& terrain, const HfieldLayout& hf,
                   const RobotModel& robot) {
   const auto& b = hf.bounds;
   x << "    <geom name=\"terrain\" type=\"hfield\" hfield=\"terrain\" group=\"2\" pos=\""
     << Vec((b.x_min + b.x_max) / 2, (b.y_min + b.y_max) / 2, hf.z_base)
     << "\" contype=\"1\" conaffinity=\"0\" rgba=\"0.55 0.5 0.42 1\"/>\n";
+  WriteSkirts(x, hf);
   x << "    <geom name=\"abyss\" type=\"plane\" size=\"50 50 1\" pos=\"0 0 " << Num(kAbyssFloor)
     << "\" group=\"2\" contype=\"1\" conaffinity=\"0\" rgba=\"0.2 0.2 0.25 1\"/>\n";
   // soft ground: a light platform on a spring; a foot carrying its share of the weight pushes
@@ -220,7 +262,7 @@ std::string BuildMjcf(const RobotModel& robot, const Scenario& scenario, const T
   x << "      <inertial pos=\"0 0 0\" mass=\"" << Num(robot.body.inertial.mass)
     << "\" diaginertia=\"" << Vec(robot.body.inertial.inertia_diag) << "\"/>\n";
   x << "      <geom name=\"torso_geom\" type=\"box\" size=\"" << Vec(h)
-    << "\" contype=\"2\" conaffinity=\"1\" rgba=\"0.25 0.3 0.35 1\"/>\n";
+    << "\" contype=\"2\" conaffinity=\"9\" rgba=\"0.25 0.3 0.35 1\"/>\n";  // 8: skirts
   WriteBodySensorsSites(x, robot);
   for (int i = 0; i < robot.leg_count; ++i) WriteLeg(x, robot, i);
   x << "    </body>\n  </worldbody>\n";

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <utility>
 
 #include "sim/run_metrics.h"
 #include "sim/sensor_model.h"
@@ -59,6 +60,59 @@ TEST(World, ReleasesTheRobotInItsReferencePostureAboveTheGround) {
     EXPECT_GT(foot[2], 0.0);
     EXPECT_LT(foot[2], 0.03);
   }
+}
+
+// The height of the ground under (x, y), found by a ray straight down from 2 m up; the robot's
+// own geoms (group 0, 1) are not hit, only the terrain's (group 2).
+double GroundUnder(const World& world, double x, double y) {
+  const mjtNum from[3] = {x, y, 2.0}, down[3] = {0, 0, -1};
+  const mjtByte groups[mjNGROUP] = {0, 0, 1, 0, 0, 0};
+  int geom = -1;
+  const mjtNum distance = mj_ray(world.model(), world.data(), from, down, groups, 1, -1, &geom);
+  return distance < 0 ? -1e9 : 2.0 - distance;
+}
+
+// The height field covers the features and the start with a margin; beyond it the ground goes
+// on at the height the terrain has there, so a robot walking farther than the field reaches
+// (a long run on flat ground, a turn away from a cliff) does not walk off the edge of the world.
+TEST(World, TheGroundGoesOnBeyondTheHeightField) {
+  const RobotModel robot = LoadRobotFile(ResolveRobotPath("hexapod3"));
+  {
+    const World world(robot, FlatScenario("hexapod3"));
+    const auto& b = world.hfield().bounds;
+    for (const auto& [x, y] : {std::pair{b.x_max + 3, 0.0},
+                               {b.x_min - 3, 0.0},
+                               {0.0, b.y_max + 3},
+                               {0.0, b.y_min - 3},
+                               {b.x_max + 3, b.y_max + 3}}) {
+      EXPECT_NEAR(GroundUnder(world, x, y), 0.0, 1e-6) << "flat, at " << x << ", " << y;
+    }
+  }
+  Scenario step = FlatScenario("hexapod3");
+  TerrainFeature up;
+  up.type = TerrainFeature::Type::kStep;
+  up.x = 0.35;
+  up.height = 0.10;
+  step.terrain = {up};
+  const World world(robot, step);
+  const auto& b = world.hfield().bounds;
+  ASSERT_GT(b.x_max, 1.0);
+  EXPECT_NEAR(GroundUnder(world, b.x_max + 3, 0.0), 0.10, 1e-3) << "on top of the step, ahead";
+  EXPECT_NEAR(GroundUnder(world, b.x_min - 3, 0.0), 0.0, 1e-3) << "below it, behind";
+  // beside the field the ground follows the step along x
+  EXPECT_NEAR(GroundUnder(world, 0.0, b.y_max + 3), 0.0, 1e-3);
+  EXPECT_NEAR(GroundUnder(world, 1.0, b.y_max + 3), 0.10, 1e-3);
+  EXPECT_NEAR(GroundUnder(world, 1.0, b.y_min - 3), 0.10, 1e-3);
+  // and beyond a cliff the ground stays kCliffDepth down, as the terrain has it
+  Scenario cliff = FlatScenario("hexapod3");
+  TerrainFeature edge;
+  edge.type = TerrainFeature::Type::kCliff;
+  edge.x = 0.35;
+  cliff.terrain = {edge};
+  const World over(robot, cliff);
+  EXPECT_NEAR(GroundUnder(over, over.hfield().bounds.x_max + 3, 0.0), -kCliffDepth, 1e-3);
+  EXPECT_NEAR(GroundUnder(over, 1.0, over.hfield().bounds.y_max + 3), -kCliffDepth, 1e-3);
+  EXPECT_NEAR(GroundUnder(over, 0.0, over.hfield().bounds.y_max + 3), 0.0, 1e-3);
 }
 
 TEST(ServoModel, SlewsNoFasterThanTheServoSpeedLimit) {

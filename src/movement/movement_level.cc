@@ -135,8 +135,7 @@ void MovementLevel::Step(const DriveCommand& command, const Posture& feet, Movem
   for (int i = 0; i < n; ++i) {
     LegTerrainState& leg = terrain.legs[i];
     if (!leg.stepping) continue;
-    const bool under_way =
-        leg.mode == LegTerrainMode::kShift || leg.searching || leg.mode == LegTerrainMode::kSearch;
+    const bool under_way = leg.mode == LegTerrainMode::kShift || LooksForGround(leg);
     if (leg.mode != LegTerrainMode::kFailed && !(inverted && under_way)) continue;
     leg.searching = false;
     const Vec3& r = leg.step_origin;

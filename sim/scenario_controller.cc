@@ -60,6 +60,7 @@ class FixedTripodController final : public ScenarioController {
 ControllerConfig ConfigFor(const Scenario& scenario) {
   ControllerConfig config;
   config.levels = scenario.levels;
+  config.posture = scenario.posture_level;
   config.terrain = scenario.terrain_level;
   config.movement = scenario.movement;
   return config;

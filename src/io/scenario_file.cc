@@ -80,6 +80,8 @@ constexpr Range kRise{.lo = -0.5, .hi = 0.5, .nonzero = true};
 constexpr Range kRun{.lo = 0, .hi = 2, .open_lo = true};
 constexpr Range kSink{.lo = 0, .hi = 0.5, .open_lo = true};
 constexpr Range kStroke{.lo = 0, .hi = 0.5};
+constexpr Range kMaxFootSpeed{.lo = 0.005, .hi = 1.0};  // m/s
+constexpr Range kBalanceRate{.lo = 0.1, .hi = 100.0};   // 1/s
 constexpr Range kStepLift{.lo = 0, .hi = 0.3, .open_lo = true};
 constexpr Range kPeriod{.lo = 0.05, .hi = 60};
 constexpr Range kDuty{.lo = 0.5, .hi = 1, .open_hi = true};
@@ -355,6 +357,16 @@ std::vector<LegMove> ReadLegMoves(const YamlReader& list, int leg_count) {
   return moves;
 }
 
+// how fast the balances may move the feet, and how fast they close on the optimum
+BalanceConfig ReadPostureLevel(const YamlReader& map) {
+  map.ExpectKeys({"max_foot_speed", "rate"});
+  BalanceConfig config;
+  config.max_foot_speed =
+      Checked(map, "max_foot_speed", kMaxFootSpeed, "m/s", config.max_foot_speed);
+  if (map["rate"].present()) config.rate.setConstant(Checked(map["rate"], kBalanceRate, "1/s"));
+  return config;
+}
+
 // which terrain mechanisms run, and the slope mode
 TerrainConfig ReadTerrainLevel(const YamlReader& map) {
   map.ExpectKeys({"ground_accommodation", "foothold_search", "leg_collision_avoidance",
@@ -534,7 +546,7 @@ Scenario ParseScenarioYaml(const std::string& text, const std::string& file_name
   const YamlReader root = YamlReader::Parse(text, file_name);
   root.ExpectKeys({"name", "robot", "duration", "seed", "start", "levels", "terrain", "commands",
                    "faults", "goal", "physics", "terrain_level", "leg_moves", "controller",
-                   "fixed_tripod", "difficulty", "movement"});
+                   "fixed_tripod", "difficulty", "movement", "posture_level"});
   Scenario scenario;
   scenario.file = file_name;
   const YamlReader name = root["name"];
@@ -560,6 +572,9 @@ Scenario ParseScenarioYaml(const std::string& text, const std::string& file_name
   if (root["faults"].present()) scenario.faults = ReadFaults(root["faults"]);
   scenario.goal = ReadGoal(root["goal"]);
   if (root["physics"].present()) scenario.physics = ReadPhysics(root["physics"]);
+  if (root["posture_level"].present()) {
+    scenario.posture_level = ReadPostureLevel(root["posture_level"]);
+  }
   if (root["terrain_level"].present()) {
     scenario.terrain_level = ReadTerrainLevel(root["terrain_level"]);
   }

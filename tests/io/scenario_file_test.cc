@@ -231,6 +231,31 @@ TEST(ScenarioFile, PartialMapsKeepTheirOtherDefaults) {
   EXPECT_FALSE(s.terrain[0].y_range.has_value());
 }
 
+TEST(ScenarioFile, ThePostureLevelSetsTheBalancesSpeedLimitAndRate) {
+  const BalanceConfig defaults;
+  const Scenario plain = Parse(kMinimal);
+  EXPECT_EQ(plain.posture_level.max_foot_speed, defaults.max_foot_speed);
+  EXPECT_EQ(plain.posture_level.rate, defaults.rate);
+  const Scenario both = Parse(kMinimal + "posture_level: {max_foot_speed: 0.15, rate: 6}\n");
+  EXPECT_EQ(both.posture_level.max_foot_speed, 0.15);
+  EXPECT_EQ(both.posture_level.rate, Vec6::Constant(6.0));  // all six balances
+  const Scenario one = Parse(kMinimal + "posture_level: {rate: 4}\n");
+  EXPECT_EQ(one.posture_level.max_foot_speed, defaults.max_foot_speed);
+  EXPECT_EQ(one.posture_level.method, defaults.method);
+}
+
+TEST(ScenarioFileRejects, APostureLevelOutOfRangeOrUnknown) {
+  for (const std::string bad : {"{max_foot_speed: 0}", "{max_foot_speed: 1.5}",
+                                "{max_foot_speed: .nan}", "{max_foot_speed: fast}"}) {
+    EXPECT_TRUE(
+        RejectsAt(kMinimal + "posture_level: " + bad + "\n", 3, "posture_level.max_foot_speed"));
+  }
+  for (const std::string bad : {"{rate: 0}", "{rate: 101}", "{rate: -.inf}"}) {
+    EXPECT_TRUE(RejectsAt(kMinimal + "posture_level: " + bad + "\n", 3, "posture_level.rate"));
+  }
+  EXPECT_TRUE(RejectsAt(kMinimal + "posture_level: {coupled: true}\n", 3, "posture_level.coupled"));
+}
+
 TEST(ScenarioFile, GoalsInEachForm) {
   EXPECT_EQ(Parse(kMinimal + "goal: none\n").goal.kind, Goal::Kind::kNone);
   EXPECT_EQ(Parse(kMinimal + "goal:\n").goal.kind, Goal::Kind::kNone);

@@ -87,6 +87,23 @@ TEST(WalksOnFlatGroundQuadruped3, OneLegAtATimeWithTheBodyShiftedFirst) {
   for (int i = 0; i < r.metrics.leg_count; ++i) EXPECT_GE(r.metrics.steps[i], 4) << "leg " << i + 1;
 }
 
+// The paper's prediction for foot switches: at least three times load sensing's speed on smooth
+// ground. With the balances' default foot speed limit (0.05 m/s) genghis2-contacts walks only
+// about twice as fast as genghis2 (2.94 against 1.41 cm/s): its steps are quick, but the body
+// lags them. Both allowed 0.15 m/s (posture_level.max_foot_speed), the same robot with switches
+// walks at least three times as fast, and neither falls.
+TEST(FootSwitches, WithFastBalancesGenghis2WalksThreeTimesAsFastWithThemAsWithLoadSensing) {
+  const RunResult load = RunScenario(LoadShippedScenario("walking/flat-genghis2-fast-balances"));
+  const RunResult switches =
+      RunScenario(LoadShippedScenario("walking/flat-genghis2-contacts-fast-balances"));
+  RecordProperty("load_sensing_cm_s", std::to_string(load.metrics.mean_speed * 100));
+  RecordProperty("foot_switches_cm_s", std::to_string(switches.metrics.mean_speed * 100));
+  EXPECT_FALSE(load.metrics.fell);
+  EXPECT_FALSE(switches.metrics.fell);
+  EXPECT_GT(load.metrics.displacement.x(), 0.3);
+  EXPECT_GE(switches.metrics.mean_speed, 3.0 * load.metrics.mean_speed);
+}
+
 INSTANTIATE_TEST_SUITE_P(Robots, WalksOnFlatGround,
                          ::testing::Values("genghis2", "genghis2-contacts", "hexapod3"),
                          ParamName());

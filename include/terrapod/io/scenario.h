@@ -108,6 +108,8 @@ struct Scenario {
   Faults faults;
   Goal goal;
   PhysicsSettings physics;
+  // the balances' speed limit and rates (the defaults unless the file sets them)
+  BalanceConfig posture_level;
   TerrainConfig terrain_level;     // which terrain mechanisms run (when the terrain level does)
   std::vector<LegMove> leg_moves;  // sorted by t
   // the movement level's initial tokens and imposed step order (its other settings are the

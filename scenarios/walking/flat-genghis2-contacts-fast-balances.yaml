@@ -1,0 +1,12 @@
+# Smooth ground, the whole controller, full speed ahead, with the balances allowed to move the
+# feet three times faster than by default (0.15 m/s instead of 0.05): the body keeps up with
+# the steps, and the foot switches' gain over load sensing shows (the paper's "at least three
+# times faster"). Compare with flat-genghis2-contacts.yaml, the same run at the default limit.
+name: flat-genghis2-contacts-fast-balances
+robot: genghis2-contacts
+duration: 30
+levels: {posture: true, terrain: true, movement: true, drive: false}
+posture_level: {max_foot_speed: 0.15}
+commands:
+  - {t: 0, speed: 1, turn: 0}
+goal: none

@@ -80,8 +80,13 @@ constexpr Range kRise{.lo = -0.5, .hi = 0.5, .nonzero = true};
 constexpr Range kRun{.lo = 0, .hi = 2, .open_lo = true};
 constexpr Range kSink{.lo = 0, .hi = 0.5, .open_lo = true};
 constexpr Range kStroke{.lo = 0, .hi = 0.5};
-constexpr Range kMaxFootSpeed{.lo = 0.005, .hi = 1.0};  // m/s
-constexpr Range kBalanceRate{.lo = 0.1, .hi = 100.0};   // 1/s
+constexpr Range kMaxFootSpeed{.lo = 0.005, .hi = 1.0};         // m/s
+constexpr Range kLegSpeed{.lo = 0, .hi = 2, .open_lo = true};  // m/s
+constexpr Range kSupportFraction{.lo = 0, .hi = 1, .open_lo = true};
+constexpr Range kSearchStep{.lo = 0, .hi = 0.2, .open_lo = true};
+constexpr Range kExtremeDescent{.lo = 0, .hi = 0.2};
+constexpr int kMaxSearchPositions = 64;
+constexpr Range kBalanceRate{.lo = 0.1, .hi = 100.0};  // 1/s
 constexpr Range kStepLift{.lo = 0, .hi = 0.3, .open_lo = true};
 constexpr Range kPeriod{.lo = 0.05, .hi = 60};
 constexpr Range kDuty{.lo = 0.5, .hi = 1, .open_hi = true};
@@ -370,8 +375,22 @@ BalanceConfig ReadPostureLevel(const YamlReader& map) {
 // which terrain mechanisms run, and the slope mode
 TerrainConfig ReadTerrainLevel(const YamlReader& map) {
   map.ExpectKeys({"ground_accommodation", "foothold_search", "leg_collision_avoidance",
-                  "slope_adaptation", "slope_mode", "obstacle_avoidance", "extreme_situations"});
+                  "slope_adaptation", "slope_mode", "obstacle_avoidance", "extreme_situations",
+                  "support_fraction", "descent_speed", "search_step", "search_positions",
+                  "extreme_descent"});
   TerrainConfig config;
+  config.support_fraction =
+      Checked(map, "support_fraction", kSupportFraction, "", config.support_fraction);
+  config.descent_speed = Checked(map, "descent_speed", kLegSpeed, "m/s", config.descent_speed);
+  config.search_step = Checked(map, "search_step", kSearchStep, "m", config.search_step);
+  if (const YamlReader positions = map["search_positions"]; positions.present()) {
+    config.search_positions = positions.AsInt();
+    if (config.search_positions < 0 || config.search_positions > kMaxSearchPositions) {
+      positions.Fail("a whole number in [0, " + std::to_string(kMaxSearchPositions) + "]");
+    }
+  }
+  config.extreme_descent =
+      Checked(map, "extreme_descent", kExtremeDescent, "m", config.extreme_descent);
   for (auto [key, value] : {std::pair{"ground_accommodation", &config.ground_accommodation},
                             {"foothold_search", &config.foothold_search},
                             {"leg_collision_avoidance", &config.leg_collision_avoidance},
@@ -523,8 +542,12 @@ StepOrder ReadStepOrder(const YamlReader& list, const RobotModel& robot) {
 }
 
 MovementConfig ReadMovement(const YamlReader& map, const std::string& robot_file) {
-  map.ExpectKeys({"start_both_tokens", "start_token_holders", "step_order"});
+  map.ExpectKeys({"start_both_tokens", "start_token_holders", "step_order", "stroke", "step_height",
+                  "step_speed"});
   MovementConfig config;
+  config.stroke = Checked(map, "stroke", kStroke, "m", config.stroke);
+  config.step_height = Checked(map, "step_height", kStepLift, "m", config.step_height);
+  config.step_speed = Checked(map, "step_speed", kLegSpeed, "m/s", config.step_speed);
   const YamlReader both = map["start_both_tokens"];
   const YamlReader holders = map["start_token_holders"];
   const YamlReader order = map["step_order"];

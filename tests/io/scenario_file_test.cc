@@ -256,6 +256,48 @@ TEST(ScenarioFileRejects, APostureLevelOutOfRangeOrUnknown) {
   EXPECT_TRUE(RejectsAt(kMinimal + "posture_level: {coupled: true}\n", 3, "posture_level.coupled"));
 }
 
+TEST(ScenarioFile, TheTerrainLevelAndMovementNumbersAreRead) {
+  const Scenario s = Parse(kMinimal +
+                           "terrain_level: {support_fraction: 0.4, descent_speed: 0.1, "
+                           "search_step: 0.03, search_positions: 4, extreme_descent: 0}\n"
+                           "movement: {stroke: 0.08, step_height: 0.04, step_speed: 0.5}\n");
+  EXPECT_EQ(s.terrain_level.support_fraction, 0.4);
+  EXPECT_EQ(s.terrain_level.descent_speed, 0.1);
+  EXPECT_EQ(s.terrain_level.search_step, 0.03);
+  EXPECT_EQ(s.terrain_level.search_positions, 4);
+  EXPECT_EQ(s.terrain_level.extreme_descent, 0.0);
+  EXPECT_TRUE(s.terrain_level.foothold_search);  // the switches keep their defaults
+  EXPECT_EQ(s.movement.stroke, 0.08);
+  EXPECT_EQ(s.movement.step_height, 0.04);
+  EXPECT_EQ(s.movement.step_speed, 0.5);
+  EXPECT_EQ(s.movement.step_order.length, 0);
+  EXPECT_FALSE(s.movement.start_token_holders.has_value());
+  const Scenario plain = Parse(kMinimal);
+  EXPECT_EQ(plain.terrain_level.descent_speed, TerrainConfig().descent_speed);
+  EXPECT_EQ(plain.movement.stroke, MovementConfig().stroke);
+}
+
+TEST(ScenarioFileRejects, TerrainLevelAndMovementNumbersOutOfRange) {
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"terrain_level: {support_fraction: 0}", "terrain_level.support_fraction"},
+      {"terrain_level: {support_fraction: 1.5}", "terrain_level.support_fraction"},
+      {"terrain_level: {descent_speed: 0}", "terrain_level.descent_speed"},
+      {"terrain_level: {descent_speed: .nan}", "terrain_level.descent_speed"},
+      {"terrain_level: {search_step: 0.5}", "terrain_level.search_step"},
+      {"terrain_level: {search_positions: -1}", "terrain_level.search_positions"},
+      {"terrain_level: {search_positions: 65}", "terrain_level.search_positions"},
+      {"terrain_level: {search_positions: 2.5}", "terrain_level.search_positions"},
+      {"terrain_level: {extreme_descent: -0.01}", "terrain_level.extreme_descent"},
+      {"movement: {stroke: 0.6}", "movement.stroke"},
+      {"movement: {step_height: 0}", "movement.step_height"},
+      {"movement: {step_speed: .inf}", "movement.step_speed"},
+      {"movement: {step_speed: fast}", "movement.step_speed"},
+  };
+  for (const auto& [yaml, field] : cases) {
+    EXPECT_TRUE(RejectsAt(kMinimal + yaml + "\n", 3, field)) << yaml;
+  }
+}
+
 TEST(ScenarioFile, GoalsInEachForm) {
   EXPECT_EQ(Parse(kMinimal + "goal: none\n").goal.kind, Goal::Kind::kNone);
   EXPECT_EQ(Parse(kMinimal + "goal:\n").goal.kind, Goal::Kind::kNone);

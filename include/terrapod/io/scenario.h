@@ -112,8 +112,8 @@ struct Scenario {
   BalanceConfig posture_level;
   TerrainConfig terrain_level;     // which terrain mechanisms run (when the terrain level does)
   std::vector<LegMove> leg_moves;  // sorted by t
-  // the movement level's initial tokens and imposed step order (its other settings are the
-  // defaults); checked against the robot's neighbour ring on load
+  // the movement level's stroke, steps, initial tokens and imposed step order; the tokens and
+  // order checked against the robot's neighbour ring on load
   MovementConfig movement;
   ControllerKind controller = ControllerKind::kTerrapod;
   FixedTripodConfig fixed_tripod;  // the baseline's gait, when it is the controller

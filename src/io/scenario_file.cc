@@ -81,12 +81,12 @@ constexpr Range kRun{.lo = 0, .hi = 2, .open_lo = true};
 constexpr Range kSink{.lo = 0, .hi = 0.5, .open_lo = true};
 constexpr Range kStroke{.lo = 0, .hi = 0.5};
 constexpr Range kMaxFootSpeed{.lo = 0.005, .hi = 1.0};         // m/s
+constexpr Range kBalanceRate{.lo = 0.1, .hi = 100.0};          // 1/s
 constexpr Range kLegSpeed{.lo = 0, .hi = 2, .open_lo = true};  // m/s
 constexpr Range kSupportFraction{.lo = 0, .hi = 1, .open_lo = true};
 constexpr Range kSearchStep{.lo = 0, .hi = 0.2, .open_lo = true};
 constexpr Range kExtremeDescent{.lo = 0, .hi = 0.2};
 constexpr int kMaxSearchPositions = 64;
-constexpr Range kBalanceRate{.lo = 0.1, .hi = 100.0};  // 1/s
 constexpr Range kStepLift{.lo = 0, .hi = 0.3, .open_lo = true};
 constexpr Range kPeriod{.lo = 0.05, .hi = 60};
 constexpr Range kDuty{.lo = 0.5, .hi = 1, .open_hi = true};
@@ -372,7 +372,7 @@ BalanceConfig ReadPostureLevel(const YamlReader& map) {
   return config;
 }
 
-// which terrain mechanisms run, and the slope mode
+// which terrain mechanisms run, the slope mode, and the numbers most worth varying
 TerrainConfig ReadTerrainLevel(const YamlReader& map) {
   map.ExpectKeys({"ground_accommodation", "foothold_search", "leg_collision_avoidance",
                   "slope_adaptation", "slope_mode", "obstacle_avoidance", "extreme_situations",

@@ -110,7 +110,8 @@ struct Scenario {
   PhysicsSettings physics;
   // the balances' speed limit and rates (the defaults unless the file sets them)
   BalanceConfig posture_level;
-  TerrainConfig terrain_level;     // which terrain mechanisms run (when the terrain level does)
+  // which terrain mechanisms run (when the terrain level does), and some of their numbers
+  TerrainConfig terrain_level;
   std::vector<LegMove> leg_moves;  // sorted by t
   // the movement level's stroke, steps, initial tokens and imposed step order; the tokens and
   // order checked against the robot's neighbour ring on load

@@ -236,8 +236,7 @@ bool MovementLevel::StartStep(int leg, const DriveCommand& command, const Postur
   // would have anything to step for, and the robot would stop. With the body shifted forward
   // (climbing) the stroke stays: moved back, the front legs would no longer reach over a riser.
   // Walking backwards it stays too (backing off a wall, the robot turned away less with it).
-  const Vec6 bias = terrain.slope_bias + terrain.obstacle_bias + terrain.extreme_bias;
-  const double held_ahead = stroke > 0 ? std::max(0.0, -bias[kX]) : 0.0;
+  const double held_ahead = stroke > 0 ? std::max(0.0, -terrain.Bias()[kX]) : 0.0;
   const Vec3 r = robot_.legs[leg].p_BF_reference + Vec3(held_ahead, 0.0, 0.0);
   const Vec3& p = feet.p_BF[leg];
   // to the front of the stroke (the back when walking backwards), and back to the reference

@@ -87,7 +87,7 @@ Vec6 TerrainLevel::Step(const SensorFrame& frame, double dt, PostureCommand& com
   }
   if (config_.obstacle_avoidance) UpdateObstacleBias(frame, config_, dt, state);
   if (config_.extreme_situations) UpdateExtremeBias(robot, config_, dt, state);
-  return state.slope_bias + state.obstacle_bias + state.extreme_bias;
+  return state.Bias();
 }
 
 }  // namespace terrapod

@@ -49,6 +49,9 @@ struct TerrainState {
   Vec6 obstacle_bias = Vec6::Zero();
   Vec6 extreme_bias = Vec6::Zero();
   double since_body_contact = 1e9;  // s since a body contact sensor last fired
+
+  // what the body positioning mechanisms ask of the balances, together
+  Vec6 Bias() const noexcept { return slope_bias + obstacle_bias + extreme_bias; }
 };
 
 }  // namespace terrapod

@@ -94,6 +94,11 @@ double MetricsRecorder::GoalProgress(const World& world) const {
   return 0.0;
 }
 
+void MetricsRecorder::AfterPhysicsStep(const World& world) {
+  const std::array<bool, kMaxLegs> on = FeetOnGround(world);
+  for (int i = 0; i < world.robot().leg_count; ++i) touched_[i] = touched_[i] || on[i];
+}
+
 void MetricsRecorder::Record(const World& world, const ControllerState& state, double t) {
   const RobotModel& robot = world.robot();
   const mjData* d = world.data();
@@ -111,7 +116,9 @@ void MetricsRecorder::Record(const World& world, const ControllerState& state, d
   metrics_.displacement = here - start_;
 
   // support: Rule 1, all feet down, stability margin of the centre of mass
-  const std::array<bool, kMaxLegs> on = FeetOnGround(world);
+  feet_down_ = touched_;
+  touched_ = {};
+  const std::array<bool, kMaxLegs>& on = feet_down_;
   int feet_down = 0;
   std::vector<Vec2> support;
   for (int i = 0; i < robot.leg_count; ++i) {

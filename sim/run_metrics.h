@@ -37,7 +37,7 @@ struct RunMetrics {
   int direction_inversions = 0;
 };
 
-// Whether each foot touches the ground, from the simulation.
+// Whether each foot touches the ground now, from the simulation.
 std::array<bool, kMaxLegs> FeetOnGround(const World& world);
 
 // Signed distance from point c to the edge of the convex hull of the points (positive inside;
@@ -48,6 +48,8 @@ class MetricsRecorder {
  public:
   MetricsRecorder(const World& world, const Scenario& scenario);
 
+  // After each physics step: which feet touched the ground during the tick.
+  void AfterPhysicsStep(const World& world);
   // After each control tick at time t.
   void Record(const World& world, const ControllerState& state, double t);
   // True once the run should stop: goal reached, fallen or stuck.
@@ -56,12 +58,18 @@ class MetricsRecorder {
   RunMetrics Finish(double t);
 
   const RunMetrics& metrics() const { return metrics_; }
+  // The feet down in the last recorded tick: those that touched the ground at any of its
+  // physics steps. A loaded foot's contact can flicker from one 2 ms step to the next (the
+  // contact solver's bounce), which an instant's reading would count as a raised foot.
+  const std::array<bool, kMaxLegs>& feet_down() const { return feet_down_; }
 
  private:
   double GoalProgress(const World& world) const;
 
   Scenario scenario_;
   RunMetrics metrics_;
+  std::array<bool, kMaxLegs> touched_{};    // during the tick so far
+  std::array<bool, kMaxLegs> feet_down_{};  // during the last recorded tick
   Eigen::Vector2d start_ = Eigen::Vector2d::Zero();
   Eigen::Vector2d last_ = Eigen::Vector2d::Zero();
   double last_yaw_ = 0.0;

@@ -96,12 +96,13 @@ RunResult RunScenario(const Scenario& scenario, const TickObserver& observer,
       const Clock::time_point p0 = Clock::now();
       world.Step();
       physics_us.push_back(Microseconds(Clock::now() - p0));
+      recorder.AfterPhysicsStep(world);
     }
     t = (tick + 1) * period;
     recorder.Record(world, controller->state(), t);
     if (observer)
       observer(TickView{t, world, frame, targets, controller->state(), recorder.metrics(),
-                        input.command, current.levels});
+                        recorder.feet_down(), input.command, current.levels});
   }
   const double wall = std::chrono::duration<double>(Clock::now() - wall_start).count();
 

@@ -37,8 +37,9 @@ struct TickView {
   const JointTargets& targets;
   const ControllerState& state;
   const RunMetrics& metrics;
-  const DriveCommand& command;  // the command of this tick
-  const Levels& levels;         // the levels that ran it
+  const std::array<bool, kMaxLegs>& feet_down;  // ground truth over the tick (MetricsRecorder)
+  const DriveCommand& command;                  // the command of this tick
+  const Levels& levels;                         // the levels that ran it
 };
 using TickObserver = std::function<void(const TickView&)>;
 

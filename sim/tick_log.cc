@@ -34,7 +34,7 @@ void TickLog::Write(const TickView& tick) {
   const mjtNum* R = d->xmat + 9 * tick.world.torso_body();
   out_ << tick.t << "," << p[0] << "," << p[1] << "," << p[2] << "," << std::atan2(R[3], R[0])
        << "," << std::asin(-R[6]) << "," << std::atan2(R[7], R[8]);
-  const std::array<bool, kMaxLegs> on = FeetOnGround(tick.world);
+  const std::array<bool, kMaxLegs>& on = tick.feet_down;
   for (int i = 0; i < leg_count_; ++i) {
     const Vec3& target = tick.state.command.feet.p_BF[i];
     out_ << "," << ToString(tick.state.phase[i]) << "," << (on[i] ? 1 : 0) << "," << target.x()

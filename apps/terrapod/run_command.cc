@@ -70,7 +70,7 @@ void Run(const RunOptions& o) {
     if (log) log->Write(tick);
     if (!o.gait_svg.empty()) {
       gait.time.push_back(tick.t);
-      const std::array<bool, kMaxLegs> on = sim::FeetOnGround(tick.world);
+      const std::array<bool, kMaxLegs>& on = tick.feet_down;
       for (int i = 0; i < robot.leg_count; ++i) {
         gait.phase[i].push_back(ToString(tick.state.phase[i]));
         gait.contact[i].push_back(on[i]);

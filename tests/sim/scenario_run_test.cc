@@ -37,7 +37,7 @@ TEST_P(StandsOnFlatGround, ReleasedItLandsOnAllFeetAndStaysUp) {
     const mjtNum* p = tick.world.data()->xpos + 3 * tick.world.torso_body();
     last_clearance = p[2] - tick.world.robot().body.size.z() / 2;
     feet_down_at_end = 0;
-    for (bool on : FeetOnGround(tick.world)) feet_down_at_end += on;
+    for (bool on : tick.feet_down) feet_down_at_end += on;
   });
   EXPECT_FALSE(r.metrics.fell);
   EXPECT_TRUE(r.metrics.success);

@@ -27,7 +27,7 @@ Outcome RunExperiment(const std::string& name) {
   Outcome o;
   o.result = RunScenario(scenario, [&](const TickView& tick) {
     o.feet_down_at_end = 0;
-    for (bool on : FeetOnGround(tick.world)) o.feet_down_at_end += on;
+    for (bool on : tick.feet_down) o.feet_down_at_end += on;
     const mjtNum* p = tick.world.data()->xpos + 3 * tick.world.torso_body();
     o.clearance_at_end =
         p[2] - tick.world.robot().body.size.z() / 2 - tick.world.terrain().Height(p[0], p[1]);
@@ -187,8 +187,13 @@ TEST(TerrainAdaptationGenghis2, FootSwitchesSettleSoonerThanLoadSensing) {
 TEST(TerrainAdaptationHexapod3, ABellyContactRaisesTheBodyOffTheObstacle) {
   const Outcome on = RunExperiment("belly-box-on-hexapod3");
   const Outcome off = RunExperiment("belly-box-off-hexapod3");
+  RecordProperty("clearance_on_mm", std::to_string(on.clearance_at_end * 1000));
+  RecordProperty("clearance_off_mm", std::to_string(off.clearance_at_end * 1000));
   EXPECT_TRUE(on.result.metrics.settled_time.has_value());
-  EXPECT_FALSE(off.result.metrics.settled_time.has_value());
+  // the belly off the block with obstacle avoidance (3 mm when written), resting on it without
+  // (its feet touch the ground too, but the block carries the body)
+  EXPECT_GT(on.clearance_at_end, 0.0015);
+  EXPECT_LT(off.clearance_at_end, 0.0005);
   EXPECT_FALSE(on.result.metrics.fell);
 }
 

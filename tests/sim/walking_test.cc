@@ -14,10 +14,9 @@ class WalksOnFlatGround : public ::testing::TestWithParam<std::string> {};
 // the token ring never lets two ring neighbours swing forward at once (Rule 1 as the movement
 // level applies it: no two neighbours in transfer or skip together).
 //
-// By the ground truth (rule1_violations: ticks in which two neighbouring feet touch nothing)
-// hexapod3 keeps Rule 1 almost always, and that is asserted below; genghis2's supporting feet
-// still lose contact for hundreds of ticks while the body rocks: recorded and reported in
-// issue 5, not asserted.
+// By the ground truth (rule1_violations: ticks in which two neighbouring feet touched nothing
+// for the whole tick) genghis2 and hexapod3 keep Rule 1, asserted below; genghis2-contacts
+// does not yet (issue 5): recorded here, not asserted.
 TEST_P(WalksOnFlatGround, AdvancesWithEveryLegSteppingAndNeverTwoNeighboursSwinging) {
   const Scenario scenario = LoadShippedScenario("walking/flat-" + GetParam());
   int swinging_together = 0, off_support_together = 0;
@@ -44,20 +43,29 @@ TEST_P(WalksOnFlatGround, AdvancesWithEveryLegSteppingAndNeverTwoNeighboursSwing
   for (int i = 0; i < r.metrics.leg_count; ++i) EXPECT_GE(r.metrics.steps[i], 4) << "leg " << i + 1;
 }
 
-// hexapod3's feet themselves keep Rule 1: fewer than 20 ticks in 30 s (0.7%) with two
-// neighbouring feet off the ground. It walks at least 3 cm/s. (Its least stability margin,
-// recorded, is still negative for a moment: -12.6 cm, reported in issue 5.)
+// The feet themselves keep Rule 1: not one tick in 30 s with two neighbouring feet off the
+// ground, and the centre of mass always over the polygon of the feet on the ground (least
+// margins when written: genghis2 +3.4 cm, hexapod3 +8.8 cm). hexapod3 walks at least 3 cm/s.
+void ExpectRuleOneAndSupportKept(const RunResult& r, double least_margin) {
+  ::testing::Test::RecordProperty("ground_truth_rule1_violations",
+                                  std::to_string(r.metrics.rule1_violations));
+  EXPECT_FALSE(r.metrics.fell);
+  EXPECT_EQ(r.metrics.rule1_violations, 0);
+  ASSERT_TRUE(r.metrics.min_stability_margin.has_value());
+  ::testing::Test::RecordProperty("min_stability_margin_cm",
+                                  std::to_string(*r.metrics.min_stability_margin * 100));
+  EXPECT_GT(*r.metrics.min_stability_margin, least_margin);
+}
+
 TEST(WalksOnFlatGroundHexapod3,
      KeepsRuleOneByTheGroundTruthAndWalksAtLeastThreeCentimetresASecond) {
   const RunResult r = RunScenario(LoadShippedScenario("walking/flat-hexapod3"));
-  RecordProperty("ground_truth_rule1_violations", std::to_string(r.metrics.rule1_violations));
-  EXPECT_FALSE(r.metrics.fell);
-  EXPECT_LT(r.metrics.rule1_violations, 20);
-  if (r.metrics.min_stability_margin) {
-    RecordProperty("min_stability_margin_cm",
-                   std::to_string(*r.metrics.min_stability_margin * 100));
-  }
+  ExpectRuleOneAndSupportKept(r, 0.04);
   EXPECT_GT(r.metrics.mean_speed, 0.03);
+}
+
+TEST(WalksOnFlatGroundGenghis2, KeepsRuleOneByTheGroundTruth) {
+  ExpectRuleOneAndSupportKept(RunScenario(LoadShippedScenario("walking/flat-genghis2")), 0.015);
 }
 
 // Four legs: the stricter rule. Never two legs stepping at once (lifted, swinging forward or

@@ -86,6 +86,7 @@ constexpr Range kLegSpeed{.lo = 0, .hi = 2, .open_lo = true};  // m/s
 constexpr Range kSupportFraction{.lo = 0, .hi = 1, .open_lo = true};
 constexpr Range kSearchStep{.lo = 0, .hi = 0.2, .open_lo = true};
 constexpr Range kExtremeDescent{.lo = 0, .hi = 0.2};
+constexpr Range kCollisionLag{.lo = 0.002, .hi = 0.05};
 constexpr int kMaxSearchPositions = 64;
 constexpr Range kStepLift{.lo = 0, .hi = 0.3, .open_lo = true};
 constexpr Range kPeriod{.lo = 0.05, .hi = 60};
@@ -377,7 +378,7 @@ TerrainConfig ReadTerrainLevel(const YamlReader& map) {
   map.ExpectKeys({"ground_accommodation", "foothold_search", "leg_collision_avoidance",
                   "slope_adaptation", "slope_mode", "obstacle_avoidance", "extreme_situations",
                   "support_fraction", "descent_speed", "search_step", "search_positions",
-                  "extreme_descent"});
+                  "extreme_descent", "collision_lag"});
   TerrainConfig config;
   config.support_fraction =
       Checked(map, "support_fraction", kSupportFraction, "", config.support_fraction);
@@ -391,6 +392,7 @@ TerrainConfig ReadTerrainLevel(const YamlReader& map) {
   }
   config.extreme_descent =
       Checked(map, "extreme_descent", kExtremeDescent, "m", config.extreme_descent);
+  config.collision_lag = Checked(map, "collision_lag", kCollisionLag, "m", config.collision_lag);
   for (auto [key, value] : {std::pair{"ground_accommodation", &config.ground_accommodation},
                             {"foothold_search", &config.foothold_search},
                             {"leg_collision_avoidance", &config.leg_collision_avoidance},

@@ -62,7 +62,7 @@ void MoveToSearchPosition(const LegModel& leg, const JointAngleLevers& levers,
   // along the exploratory offset: the one horizontal direction a 2-joint leg's foot moves in
   const Vec3 offset(state.search_target.x() - state.search_origin.x(),
                     state.search_target.y() - state.search_origin.y(), 0.0);
-  if (offset.norm() > 1e-6 && offset.normalized().dot(p_BF - measured) > config.collision_lag) {
+  if (offset.norm() > 1e-6 && offset.normalized().dot(p_BF - measured) > config.search_lag) {
     // something is in the way of the foot: this position is inside it, try the next one
     relieve();
     NextSearchPosition(leg, config, state);

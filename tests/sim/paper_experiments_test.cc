@@ -49,7 +49,7 @@ INSTANTIATE_TEST_SUITE_P(Seeds, RoughGround,
                                            "rough-seed3-genghis2", "rough-seed1-hexapod3",
                                            "rough-seed2-hexapod3", "rough-seed3-hexapod3",
                                            "rough-4cm-seed1-hexapod3", "rough-4cm-seed2-hexapod3",
-                                           "rough-4cm-seed3-hexapod3"),
+                                           "rough-4cm-seed3-hexapod3", "rough-4cm-seed7-hexapod3"),
                          ParamName());
 
 // hexapod3 climbs a 10 cm step up, its legs skipping the riser, and reaches the goal beyond.

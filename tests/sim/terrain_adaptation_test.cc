@@ -78,8 +78,11 @@ TEST(TerrainAdaptationGenghis2, OneLegOverAnEightCentimetreHoleSettlesOnAllFeet)
 }
 
 // A leg pushed horizontally into a 4 cm box skips over it: it backs off and lifts at least once,
-// and its foot ends beyond the box's near face, the robot still up.
-TEST_P(TerrainAdaptation, ALegPushedIntoABoxSkipsOverIt) {
+// and its foot ends beyond the box's near face, the robot still up. For genghis2 also with the
+// box 6 mm farther ("far-genghis2"), where the blocked foot lags its command by less.
+class BoxPush : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(BoxPush, ALegPushedIntoABoxSkipsOverIt) {
   const Outcome o = RunExperiment("box-push-" + GetParam());
   const Scenario scenario =
       LoadScenarioFile(std::string(TERRAPOD_SOURCE_DIR) +
@@ -90,6 +93,14 @@ TEST_P(TerrainAdaptation, ALegPushedIntoABoxSkipsOverIt) {
   EXPECT_GT(o.leg1_foot.x(), box.center.x() - box.size.x() / 2);
   EXPECT_GT(o.clearance_at_end, 0.02);
 }
+
+INSTANTIATE_TEST_SUITE_P(Placements, BoxPush,
+                         ::testing::Values("genghis2", "far-genghis2", "hexapod3"),
+                         [](const auto& info) {
+                           std::string name = info.param;
+                           std::replace(name.begin(), name.end(), '-', '_');
+                           return name;
+                         });
 
 // hexapod3's 3-joint leg goes past the box and puts its foot down on the far side.
 TEST(TerrainAdaptationHexapod3, APushedLegEndsOnTheFarSideOfTheBoxOnTheGround) {

@@ -84,8 +84,8 @@ TEST_P(FootholdSearch, AFootStoppedOnTheWayGivesThePositionUpAndIsNotPressedOn) 
   }
   EXPECT_EQ(s.state.search_index, 2) << "the next position is tried";
   EXPECT_EQ(s.state.mode, LegTerrainMode::kSearch);
-  // given up once the foot lagged by the collision lag, and the command then brought back
-  EXPECT_LT(pressed, s.config.collision_lag + 0.002);
+  // given up once the foot lagged by the search lag, and the command then brought back
+  EXPECT_LT(pressed, s.config.search_lag + 0.002);
   EXPECT_LT((s.p - start).dot(d), 0.002);
 }
 

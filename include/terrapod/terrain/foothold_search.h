@@ -32,7 +32,7 @@ void NextSearchPosition(const LegModel& leg, const TerrainConfig& config,
 
 // One tick of moving toward the current exploratory position; when there, the leg descends
 // again (mode kDescend, searching). `measured` is where the foot is (body frame, from the joint
-// sensors): a foot that lags its command across by more than collision_lag has met something,
+// sensors): a foot that lags its command across by more than search_lag has met something,
 // and the position is given up for the next one. Either way the command is brought back over
 // the real foot before the descent, so the foot does not press against what stopped it.
 void MoveToSearchPosition(const LegModel& leg, const JointAngleLevers& levers,

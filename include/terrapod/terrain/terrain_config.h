@@ -29,10 +29,17 @@ struct TerrainConfig {
   int search_positions = 8;
   double search_lift = 0.02;
   double search_speed = 0.05;
+  // A search position the foot lags its command by search_lag (m) on the way to is given up:
+  // something is in the way. (At collision_lag's 8 mm, more positions were given up too soon
+  // and hexapod3 crossed 4 cm rough ground slower.)
+  double search_lag = 0.012;
   // Leg collision avoidance: a foot lagging its command by collision_lag (m) along a horizontal
   // move is blocked; it skips by backing off skip_back and lifting skip_lift (m). Horizontal
   // moves go at shift_speed (m/s), with the foot lifted shift_lift (m) off the ground.
-  double collision_lag = 0.012;
+  // A foot moving freely lags about 1 mm (its speed times the servo's time constant); a blocked
+  // one lags only until its servo saturates or the whole robot yields and slides back, about
+  // 11 mm on Genghis II's 1.2 N m servos: the lag threshold sits well between.
+  double collision_lag = 0.008;
   double skip_back = 0.01;
   double skip_lift = 0.02;
   double shift_speed = 0.05;

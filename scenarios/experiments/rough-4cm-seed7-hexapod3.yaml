@@ -1,0 +1,13 @@
+# Rough random ground for the 3-joint robot, cells up to 4 cm above or below the plane (8 cm
+# peak to peak; hexapod3 stands 10 cm tall), seed 7: reaches the goal without falling. (With the
+# earlier 12 mm collision_lag it was stuck 50 cm along.)
+name: rough-4cm-seed7-hexapod3
+robot: hexapod3
+seed: 7
+duration: 180
+levels: {posture: true, terrain: true, movement: true}
+terrain:
+  - {type: rough, x: [0.25, 1.5], amplitude: 0.04, cell: 0.08}
+commands:
+  - {t: 0, speed: 1, turn: 0}
+goal: {x: 0.9}

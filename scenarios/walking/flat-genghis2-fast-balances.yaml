@@ -1,12 +1,15 @@
 # Smooth ground, the whole controller, full speed ahead, with the balances allowed to move the
 # feet three times faster than by default (0.15 m/s instead of 0.05): the body keeps up with
 # the steps, and the foot switches' gain over load sensing shows (the paper's "at least three
-# times faster"). Compare with flat-genghis2.yaml, the same run at the default limit.
+# times faster"). Compare with flat-genghis2.yaml, the same run at the default limit. The steps
+# descend at the paper's pace (0.05 m/s between load readings, not terrapod's faster 0.065):
+# the paper's prediction is for its own slow descent.
 name: flat-genghis2-fast-balances
 robot: genghis2
 duration: 30
 levels: {posture: true, terrain: true, movement: true, drive: false}
 posture_level: {max_foot_speed: 0.15}
+terrain_level: {paused_step_descent_speed: 0.05}
 commands:
   - {t: 0, speed: 1, turn: 0}
 goal: none

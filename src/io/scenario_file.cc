@@ -378,11 +378,13 @@ TerrainConfig ReadTerrainLevel(const YamlReader& map) {
   map.ExpectKeys({"ground_accommodation", "foothold_search", "leg_collision_avoidance",
                   "slope_adaptation", "slope_mode", "obstacle_avoidance", "extreme_situations",
                   "support_fraction", "descent_speed", "search_step", "search_positions",
-                  "extreme_descent", "collision_lag"});
+                  "extreme_descent", "collision_lag", "paused_step_descent_speed"});
   TerrainConfig config;
   config.support_fraction =
       Checked(map, "support_fraction", kSupportFraction, "", config.support_fraction);
   config.descent_speed = Checked(map, "descent_speed", kLegSpeed, "m/s", config.descent_speed);
+  config.paused_step_descent_speed =
+      Checked(map, "paused_step_descent_speed", kLegSpeed, "m/s", config.paused_step_descent_speed);
   config.search_step = Checked(map, "search_step", kSearchStep, "m", config.search_step);
   if (const YamlReader positions = map["search_positions"]; positions.present()) {
     config.search_positions = positions.AsInt();

@@ -23,6 +23,8 @@ Vec6 TerrainLevel::Step(const SensorFrame& frame, double dt, PostureCommand& com
                         LegMask& supporting, TerrainState& state) const noexcept {
   const RobotModel& robot = robot_;
   const double descent = config_.descent_speed;
+  const bool paused_descent =
+      robot.sensors.load_valid_only_when_still && !robot.sensors.foot_contacts;
   for (int i = 0; i < robot.leg_count; ++i) {
     const LegModel& leg = robot.legs[i];
     LegTerrainState& s = state.legs[i];
@@ -70,7 +72,9 @@ Vec6 TerrainLevel::Step(const SensorFrame& frame, double dt, PostureCommand& com
       default:
         if (!config_.ground_accommodation) break;
         if (s.mode == LegTerrainMode::kSupport && neighbour_stepping) break;
-        if (AccommodateLeg(leg, levers_[i], descent, dt, s, q, p) && config_.foothold_search) {
+        const double speed =
+            s.stepping && paused_descent ? config_.paused_step_descent_speed : descent;
+        if (AccommodateLeg(leg, levers_[i], speed, dt, s, q, p) && config_.foothold_search) {
           if (s.searching) {
             NextSearchPosition(leg, config_, s);
           } else {

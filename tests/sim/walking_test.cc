@@ -64,8 +64,14 @@ TEST(WalksOnFlatGroundHexapod3,
   EXPECT_GT(r.metrics.mean_speed, 0.03);
 }
 
-TEST(WalksOnFlatGroundGenghis2, KeepsRuleOneByTheGroundTruth) {
-  ExpectRuleOneAndSupportKept(RunScenario(LoadShippedScenario("walking/flat-genghis2")), 0.015);
+// genghis2 with load sensing only: its steps come down at 0.065 m/s between the pauses its load
+// readings need (the paper's 0.05 gave 1.41 cm/s; 2.05 when written; the paper's robot 5).
+TEST(WalksOnFlatGroundGenghis2,
+     KeepsRuleOneByTheGroundTruthAndWalksAtLeastOnePointEightCentimetresASecond) {
+  const RunResult r = RunScenario(LoadShippedScenario("walking/flat-genghis2"));
+  ExpectRuleOneAndSupportKept(r, 0.015);
+  RecordProperty("mean_speed_cm_s", std::to_string(r.metrics.mean_speed * 100));
+  EXPECT_GT(r.metrics.mean_speed, 0.018);
 }
 
 // Four legs: the stricter rule. Never two legs stepping at once (lifted, swinging forward or
@@ -96,10 +102,13 @@ TEST(WalksOnFlatGroundQuadruped3, OneLegAtATimeWithTheBodyShiftedFirst) {
 }
 
 // The paper's prediction for foot switches: at least three times load sensing's speed on smooth
-// ground. With the balances' default foot speed limit (0.05 m/s) genghis2-contacts walks only
-// about twice as fast as genghis2 (2.94 against 1.41 cm/s): its steps are quick, but the body
-// lags them. Both allowed 0.15 m/s (posture_level.max_foot_speed), the same robot with switches
-// walks at least three times as fast, and neither falls.
+// ground, for the paper's slow descent. With the balances' default foot speed limit (0.05 m/s)
+// genghis2-contacts walks only about twice as fast as genghis2 did with that descent (2.94
+// against 1.41 cm/s): its steps are quick, but the body lags them. Both allowed 0.15 m/s
+// (posture_level.max_foot_speed), and the load-sensing robot's steps descending at the paper's
+// 0.05 m/s between readings, the same robot with switches walks at least three times as fast,
+// and neither falls. (terrapod's default descent between readings, 0.065 m/s, makes the
+// load-sensing robot itself faster: see WalksOnFlatGroundGenghis2.)
 TEST(FootSwitches, WithFastBalancesGenghis2WalksThreeTimesAsFastWithThemAsWithLoadSensing) {
   const RunResult load = RunScenario(LoadShippedScenario("walking/flat-genghis2-fast-balances"));
   const RunResult switches =

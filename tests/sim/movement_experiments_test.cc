@@ -96,7 +96,7 @@ INSTANTIATE_TEST_SUITE_P(Robots, Inversion, ::testing::Values("genghis2", "hexap
 
 // Opposite strokes on the two sides turn the robot on the spot, left for turn > 0. The paper's
 // Genghis II turns at about 8 deg/s; with foot switches ours does at least that. (Load-only
-// genghis2 turns at 4.7 deg/s and hexapod3 at 7.6: reported in issue 5, checked here only for
+// genghis2 turns at 5.0 deg/s and hexapod3 at 7.6: reported in issue 5, checked here only for
 // direction, staying on the spot and not falling.)
 TEST(TurnOnTheSpot, WithFootSwitchesGenghis2TurnsAtLeastAsFastAsThePapersRobot) {
   const RunResult r = RunScenario(LoadShippedScenario("walking/turn-on-spot-genghis2-contacts"));

@@ -25,9 +25,9 @@ struct TerrainConfig {
   // A stepping foot's descent on a robot that must pause for every load reading (loads valid
   // only while its joints are still, no foot switches): its moves between the pauses go at
   // this speed instead. 0.065 to 0.1 m/s all walked genghis2's course 12 to 20% faster than
-  // 0.05, with as many successes (0.065 the most, and the fewest falls); robots that read
-  // their loads every tick keep descent_speed
-  // (for hexapod3 a faster step descent was no faster, and slower on 4 cm rough ground).
+  // 0.05, with as many successes (0.065 the most, and the fewest falls). Robots that read
+  // their loads every tick keep descent_speed: for hexapod3 a faster step descent was no
+  // faster, and slower on 4 cm rough ground.
   double paused_step_descent_speed = 0.065;
   // Foothold search: exploratory positions around where the foot hung, each `search_step`
   // farther (m), up to `search_positions` of them; the foot is lifted by `search_lift` (m) to

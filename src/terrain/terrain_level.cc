@@ -17,14 +17,13 @@ TerrainLevel::TerrainLevel(const RobotModel& robot, const TerrainConfig& config)
     : robot_(robot), config_(config) {
   for (int i = 0; i < robot.leg_count; ++i) levers_[i] = LeversAtReference(robot.legs[i]);
   support_threshold_ = config.support_fraction * robot.TotalMass() * 9.81 / robot.leg_count;
+  paused_descent_ = robot.sensors.load_valid_only_when_still && !robot.sensors.foot_contacts;
 }
 
 Vec6 TerrainLevel::Step(const SensorFrame& frame, double dt, PostureCommand& command,
                         LegMask& supporting, TerrainState& state) const noexcept {
   const RobotModel& robot = robot_;
   const double descent = config_.descent_speed;
-  const bool paused_descent =
-      robot.sensors.load_valid_only_when_still && !robot.sensors.foot_contacts;
   for (int i = 0; i < robot.leg_count; ++i) {
     const LegModel& leg = robot.legs[i];
     LegTerrainState& s = state.legs[i];
@@ -73,7 +72,7 @@ Vec6 TerrainLevel::Step(const SensorFrame& frame, double dt, PostureCommand& com
         if (!config_.ground_accommodation) break;
         if (s.mode == LegTerrainMode::kSupport && neighbour_stepping) break;
         const double speed =
-            s.stepping && paused_descent ? config_.paused_step_descent_speed : descent;
+            s.stepping && paused_descent_ ? config_.paused_step_descent_speed : descent;
         if (AccommodateLeg(leg, levers_[i], speed, dt, s, q, p) && config_.foothold_search) {
           if (s.searching) {
             NextSearchPosition(leg, config_, s);

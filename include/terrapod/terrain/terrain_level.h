@@ -37,6 +37,9 @@ class TerrainLevel {
   TerrainConfig config_;
   std::array<JointAngleLevers, kMaxLegs> levers_{};
   double support_threshold_ = 0.0;  // N
+  // the robot pauses for every load reading (loads valid only while still, no foot switches),
+  // so its steps descend at paused_step_descent_speed
+  bool paused_descent_ = false;
 };
 
 }  // namespace terrapod

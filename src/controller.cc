@@ -85,10 +85,13 @@ JointTargets Controller::Step(const SensorFrame& frame, const DriveCommand& comm
 
   state_.driven = command;
   if (config_.levels.drive && dt > 0.0) {
-    // odometry: the balances turned the supporting feet by step[phi] about the body, so the
-    // body turned the other way over the ground, as long as the feet did not slip
+    // odometry: the balances turned the supporting feet by step[phi] about the body and moved
+    // them by step[x], so the body turned and moved the other way over the ground, as long as
+    // the feet did not slip
     const double body_turn = -state_.last_balance.step[kPhi];
-    state_.driven = drive_.Step(frame, command, state_.terrain, body_turn, dt, state_.drive);
+    const double body_advance = -state_.last_balance.step[kX];
+    state_.driven =
+        drive_.Step(frame, command, state_.terrain, body_turn, body_advance, dt, state_.drive);
   }
   if (config_.levels.movement && dt > 0.0) {
     movement_.Step(state_.driven, state_.command.feet, state_.movement, state_.terrain);

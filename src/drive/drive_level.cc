@@ -22,12 +22,13 @@ bool DriveLevel::Leads(int leg, double direction) const noexcept {
 }
 
 DriveCommand DriveLevel::Step(const SensorFrame& frame, const DriveCommand& external,
-                              const TerrainState& terrain, double body_turn, double dt,
-                              DriveState& state) const noexcept {
+                              const TerrainState& terrain, double body_turn,
+                              double body_advance, double dt, DriveState& state) const noexcept {
   DriveCommand course = external;
   if (!std::isfinite(course.speed)) course.speed = 0.0;
   if (!std::isfinite(course.turn)) course.turn = 0.0;
   if (!std::isfinite(body_turn)) body_turn = 0.0;
+  if (!std::isfinite(body_advance)) body_advance = 0.0;
   const double direction = course.speed < 0 ? -1.0 : 1.0;
   const auto enter = [&state](DriveMode mode) {
     state.mode = mode;
@@ -60,20 +61,26 @@ DriveCommand DriveLevel::Step(const SensorFrame& frame, const DriveCommand& exte
     ++state.cliffs;
     // turn away from the side that found no ground (right if unknown)
     state.turn_sign = failing_side > 0 ? -1.0 : (failing_side < 0 ? 1.0 : -1.0);
+    state.backed = 0.0;
     enter(DriveMode::kCliffBack);
   }
 
   switch (state.mode) {
     case DriveMode::kCliffBack:
-      if (state.mode_time < config_.cliff_back_time)
+      state.backed -= body_advance * direction;
+      if (state.backed < config_.cliff_back_distance &&
+          state.mode_time < config_.cliff_back_time) {
         return {-direction * std::abs(course.speed), 0};
+      }
       state.turned = 0.0;
       enter(DriveMode::kCliffTurn);
       [[fallthrough]];
     case DriveMode::kCliffTurn:
+      // backing as it turns: a turn on the spot would swing the leading feet on one side
+      // forward, toward the edge they found no ground beyond
       state.turned += body_turn * state.turn_sign;
       if (state.turned < config_.cliff_turn && state.mode_time < config_.cliff_turn_timeout) {
-        return {0.0, state.turn_sign};
+        return {-direction * std::abs(course.speed), state.turn_sign};
       }
       enter(DriveMode::kCruise);
       break;

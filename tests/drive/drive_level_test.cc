@@ -14,8 +14,8 @@ class DriveLevelTest : public ::testing::Test {
     frame_.leg_count = robot_.leg_count;
     frame_.has_whiskers = true;
   }
-  DriveCommand Tick(double body_turn = 0.0) {
-    return drive_.Step(frame_, ahead_, terrain_, body_turn, kDt, state_);
+  DriveCommand Tick(double body_turn = 0.0, double body_advance = 0.0) {
+    return drive_.Step(frame_, ahead_, terrain_, body_turn, body_advance, kDt, state_);
   }
   static constexpr double kDt = 0.01;
   RobotModel robot_;
@@ -28,7 +28,7 @@ class DriveLevelTest : public ::testing::Test {
 };
 
 TEST_F(DriveLevelTest, WithNothingSensedTheExternalCommandPassesUnchanged) {
-  const DriveCommand c = drive_.Step(frame_, {0.4, -0.2}, terrain_, 0.0, kDt, state_);
+  const DriveCommand c = drive_.Step(frame_, {0.4, -0.2}, terrain_, 0.0, 0.0, kDt, state_);
   EXPECT_EQ(c.speed, 0.4);
   EXPECT_EQ(c.turn, -0.2);
   EXPECT_EQ(state_.mode, DriveMode::kCruise);
@@ -75,19 +75,31 @@ TEST_F(DriveLevelTest, RepeatedFootholdFailuresOfAFrontLegMeanACliff) {
   terrain_.legs[0].foothold_failures = 2;
   EXPECT_LT(Tick().speed, 0.0);  // walk back ...
   EXPECT_EQ(state_.cliffs, 1);
-  double t = kDt;
-  DriveCommand c = Tick(-0.001);
-  for (; c.speed < 0.0 && t < 10.0; t += kDt) c = Tick(-0.001);
-  EXPECT_NEAR(t, config_.cliff_back_time, 2 * kDt);
-  // ... then turn on the spot, away from the left (to the right), until the odometry says 90 deg
+  // ... by odometry, 1 mm a tick: as far as configured ...
+  int ticks = 1;
+  DriveCommand c = Tick(0.0, -0.001);
+  for (; c.turn == 0.0 && ticks < 5000; ++ticks) c = Tick(0.0, -0.001);
+  EXPECT_NEAR(ticks, config_.cliff_back_distance / 0.001, 2);
+  // ... then turn away from the left (to the right), still backing, until the odometry says
+  // 90 deg
   EXPECT_EQ(state_.mode, DriveMode::kCliffTurn);
-  EXPECT_EQ(c.speed, 0.0);
+  EXPECT_LT(c.speed, 0.0);
   EXPECT_LT(c.turn, 0.0);
-  int ticks = 0;
-  for (; state_.mode == DriveMode::kCliffTurn && ticks < 5000; ++ticks) c = Tick(-0.001);
+  for (ticks = 0; state_.mode == DriveMode::kCliffTurn && ticks < 5000; ++ticks) c = Tick(-0.001);
   EXPECT_NEAR(ticks, config_.cliff_turn / 0.001, 2);
   EXPECT_EQ(c.speed, 1.0);  // and on
   EXPECT_EQ(c.turn, 0.0);
+}
+
+TEST_F(DriveLevelTest, ACliffBackOffEndsAfterItsTimeIfTheOdometrySaysTheRobotIsNotMoving) {
+  terrain_.legs[1].foothold_failures = 2;  // front right
+  Tick();
+  EXPECT_EQ(state_.mode, DriveMode::kCliffBack);
+  double t = kDt;
+  for (; state_.mode == DriveMode::kCliffBack && t < 100.0; t += kDt) Tick();
+  EXPECT_NEAR(t, config_.cliff_back_time, 2 * kDt);
+  EXPECT_EQ(state_.mode, DriveMode::kCliffTurn);
+  EXPECT_GT(Tick().turn, 0.0);  // away from the right
 }
 
 }  // namespace

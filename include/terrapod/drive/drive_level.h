@@ -3,7 +3,8 @@
 // with the paper's reflexes.
 //
 // Reads:  the external command (the course to hold), the whiskers, the terrain level's foothold
-//         failures per leg, and the body's turn as the balances made it (odometry).
+//         failures per leg, and the body's turn and advance as the balances made them
+//         (odometry).
 // Writes: the speed and turn for the movement level; its own state (mode, timers, counts).
 //
 //   cruise    the external command, unchanged: by default straight ahead at full speed
@@ -11,9 +12,11 @@
 //             the robot turns away from the contact
 //   blocked   both whiskers touch: the speed falls progressively; if it lasts, back off
 //   back off  walk backwards for a while, then cruise again
-//   cliff     a leading leg's foothold search failed repeatedly: a cliff or ground that does
-//             not bear weight. Walk back for a while, turn on the spot about 90 degrees (away
-//             from the side of the failing leg, counted by odometry), then cruise again.
+//   cliff     a leading leg's foothold failed repeatedly (its search found no ground, or the
+//             ground it found gave way): a cliff or ground that does not bear weight. Walk back
+//             a distance, then turn about 90 degrees away from the side of the failing leg,
+//             still backing (one side strokes back, the other holds: no foot steps toward the
+//             edge), both counted by odometry, then cruise again.
 #pragma once
 
 #include <array>
@@ -25,16 +28,17 @@
 namespace terrapod {
 
 struct DriveConfig {
-  double avoid_turn = 1.0;           // turn command away from a single whisker contact
-  double avoid_hold = 2.0;           // s the turn lasts after the last contact
-  double blocked_slowdown = 0.5;     // 1/s: how fast the speed falls while both whiskers touch
-  double blocked_patience = 1.5;     // s of both whiskers before backing off
-  double back_off_time = 3.0;        // s walking backwards
-  int cliff_failures = 2;            // failed searches of leading legs that mean a cliff ...
-  double cliff_window = 60.0;        // s: ... within this long of each other
-  double cliff_back_time = 4.0;      // s walking back from a cliff
-  double cliff_turn = 1.5708;        // rad turned on the spot after walking back
-  double cliff_turn_timeout = 40.0;  // s: give up turning (a leg stuck, the odometry lost)
+  double avoid_turn = 1.0;            // turn command away from a single whisker contact
+  double avoid_hold = 2.0;            // s the turn lasts after the last contact
+  double blocked_slowdown = 0.5;      // 1/s: the speed falls this fast while both whiskers touch
+  double blocked_patience = 1.5;      // s of both whiskers before backing off
+  double back_off_time = 3.0;         // s walking backwards
+  int cliff_failures = 2;             // failed searches of leading legs that mean a cliff ...
+  double cliff_window = 60.0;         // s: ... within this long of each other
+  double cliff_back_distance = 0.10;  // m walked back from a cliff before turning ...
+  double cliff_back_time = 30.0;      // s: ... or this long, if the odometry says less
+  double cliff_turn = 1.5708;         // rad turned after walking back
+  double cliff_turn_timeout = 40.0;   // s: give up turning (a leg stuck, the odometry lost)
 };
 
 enum class DriveMode { kCruise, kAvoid, kBlocked, kBackOff, kCliffBack, kCliffTurn };
@@ -47,6 +51,7 @@ struct DriveState {
   double avoid_sign = 0.0;                    // +1 turns left (contact on the right), -1 right
   double speed_scale = 1.0;                   // falls while both whiskers touch
   double turned = 0.0;                        // rad turned since the cliff turn began (odometry)
+  double backed = 0.0;                        // m walked back since the cliff (odometry)
   double turn_sign = 1.0;                     // direction of the cliff turn
   std::array<int, kMaxLegs> failures_seen{};  // each leg's foothold failures, last tick
   int pending_failures = 0;                   // leading-leg failures not yet reacted to ...
@@ -61,11 +66,12 @@ class DriveLevel {
  public:
   explicit DriveLevel(const RobotModel& robot, const DriveConfig& config = {});
 
-  // One tick. `body_turn` is how much the body turned left in this tick (rad), as the
-  // balances moved it over the supporting feet.
+  // One tick. `body_turn` is how much the body turned left in this tick (rad), and
+  // `body_advance` how far it moved forward (m), as the balances moved it over the supporting
+  // feet.
   DriveCommand Step(const SensorFrame& frame, const DriveCommand& external,
-                    const TerrainState& terrain, double body_turn, double dt,
-                    DriveState& state) const noexcept;
+                    const TerrainState& terrain, double body_turn, double body_advance,
+                    double dt, DriveState& state) const noexcept;
 
  private:
   // whether leg i leads when walking in `direction` (+1 forward, -1 backward)

@@ -39,6 +39,7 @@ add_library(terrapod_terrain
   src/terrain/leg_motion.cc
   src/terrain/ground_accommodation.cc
   src/terrain/foothold_search.cc
+  src/terrain/foothold_trial.cc
   src/terrain/leg_collision_avoidance.cc
   src/terrain/slope_adaptation.cc
   src/terrain/obstacle_avoidance.cc

@@ -6,24 +6,11 @@
 namespace terrapod {
 
 DriveLevel::DriveLevel(const RobotModel& robot, const DriveConfig& config)
-    : robot_(robot), config_(config) {
-  front_x_ = -1e9;
-  rear_x_ = 1e9;
-  for (int i = 0; i < robot.leg_count; ++i) {
-    front_x_ = std::max(front_x_, robot.legs[i].p_BM.x());
-    rear_x_ = std::min(rear_x_, robot.legs[i].p_BM.x());
-  }
-}
-
-bool DriveLevel::Leads(int leg, double direction) const noexcept {
-  constexpr double kSameRow = 0.01;  // m: mounts this close in x are one row of legs
-  const double x = robot_.legs[leg].p_BM.x();
-  return direction >= 0 ? x > front_x_ - kSameRow : x < rear_x_ + kSameRow;
-}
+    : robot_(robot), config_(config) {}
 
 DriveCommand DriveLevel::Step(const SensorFrame& frame, const DriveCommand& external,
-                              const TerrainState& terrain, double body_turn,
-                              double body_advance, double dt, DriveState& state) const noexcept {
+                              const TerrainState& terrain, double body_turn, double body_advance,
+                              double dt, DriveState& state) const noexcept {
   DriveCommand course = external;
   if (!std::isfinite(course.speed)) course.speed = 0.0;
   if (!std::isfinite(course.turn)) course.turn = 0.0;
@@ -40,7 +27,7 @@ DriveCommand DriveLevel::Step(const SensorFrame& frame, const DriveCommand& exte
   double failing_side = 0.0;
   for (int i = 0; i < robot_.leg_count; ++i) {
     const int failures = terrain.legs[i].foothold_failures;
-    if (failures > state.failures_seen[i] && Leads(i, direction)) {
+    if (failures > state.failures_seen[i] && robot_.Leads(i, direction)) {
       state.pending_failures += failures - state.failures_seen[i];
       state.since_failure = 0.0;
       failing_side = robot_.legs[i].p_BM.y() > 0 ? 1.0 : -1.0;
@@ -68,8 +55,7 @@ DriveCommand DriveLevel::Step(const SensorFrame& frame, const DriveCommand& exte
   switch (state.mode) {
     case DriveMode::kCliffBack:
       state.backed -= body_advance * direction;
-      if (state.backed < config_.cliff_back_distance &&
-          state.mode_time < config_.cliff_back_time) {
+      if (state.backed < config_.cliff_back_distance && state.mode_time < config_.cliff_back_time) {
         return {-direction * std::abs(course.speed), 0};
       }
       state.turned = 0.0;

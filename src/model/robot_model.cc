@@ -1,5 +1,6 @@
 #include "terrapod/model/robot_model.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numeric>
 #include <utility>
@@ -26,6 +27,17 @@ bool RobotModel::HasTwoJointLegs() const {
     if (legs[i].joint_count != 2) return false;
   }
   return leg_count > 0;
+}
+
+bool RobotModel::Leads(int leg, double direction) const {
+  constexpr double kSameRow = 0.01;  // m: mounts this close in x are one row of legs
+  double front = -1e9, rear = 1e9;
+  for (int i = 0; i < leg_count; ++i) {
+    front = std::max(front, legs[i].p_BM.x());
+    rear = std::min(rear, legs[i].p_BM.x());
+  }
+  const double x = legs[leg].p_BM.x();
+  return direction >= 0 ? x > front - kSameRow : x < rear + kSameRow;
 }
 
 void SetMountYaw(LegModel& leg, double yaw) {

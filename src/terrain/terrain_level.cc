@@ -3,6 +3,7 @@
 #include "terrapod/robot_interface.h"
 #include "terrapod/terrain/extreme_situations.h"
 #include "terrapod/terrain/foothold_search.h"
+#include "terrapod/terrain/foothold_trial.h"
 #include "terrapod/terrain/ground_accommodation.h"
 #include "terrapod/terrain/leg_collision_avoidance.h"
 #include "terrapod/terrain/obstacle_avoidance.h"
@@ -52,6 +53,7 @@ Vec6 TerrainLevel::Step(const SensorFrame& frame, double dt, PostureCommand& com
     // Rule 1: a supporting leg is not lowered while a neighbour is stepping
     bool neighbour_stepping = false;
     for (int j : robot.Neighbours(i)) neighbour_stepping |= state.legs[j].stepping;
+    UpdateFootholdTrial(s, neighbour_stepping);
     switch (s.mode) {
       case LegTerrainMode::kSearch:
         MoveToSearchPosition(leg, levers_[i], config_, dt, ForwardKinematics(leg, frame.q[i]), s, q,
@@ -70,11 +72,14 @@ Vec6 TerrainLevel::Step(const SensorFrame& frame, double dt, PostureCommand& com
         break;
       default:
         if (!config_.ground_accommodation) break;
-        if (s.mode == LegTerrainMode::kSupport && neighbour_stepping) break;
+        if (s.mode == LegTerrainMode::kSupport && neighbour_stepping && !s.on_trial) break;
         const double speed =
             s.stepping && paused_descent_ ? config_.paused_step_descent_speed : descent;
         if (AccommodateLeg(leg, levers_[i], speed, dt, s, q, p) && config_.foothold_search) {
-          if (s.searching) {
+          if (s.on_trial) {
+            const auto neighbours = robot.Neighbours(i);
+            OnFootholdFailed(s, neighbours, state.legs);
+          } else if (s.searching) {
             NextSearchPosition(leg, config_, s);
           } else {
             BeginSearch(leg, config_, s, p);
@@ -82,6 +87,11 @@ Vec6 TerrainLevel::Step(const SensorFrame& frame, double dt, PostureCommand& com
         }
     }
     supporting[i] = s.mode == LegTerrainMode::kSupport;
+    // a leading leg's new foothold: it decides whether the body goes on over an edge (the
+    // legs behind step where the leading ones have found ground)
+    if (supporting[i] && s.stepping && robot.Leads(i, p.x() >= s.step_origin.x() ? 1.0 : -1.0)) {
+      BeginFootholdTrial(s, p, config_.trial_depth);
+    }
     if (supporting[i]) s.stepping = false;  // a step ends with the foot down
   }
 

@@ -140,5 +140,26 @@ TEST(Driving, AtAWallTheWhiskersMakeGenghis2BackOffAndTurnAway) {
   EXPECT_GT(std::abs(r.metrics.yaw_change), 30.0 * M_PI / 180);
 }
 
+// A cliff ahead, the driving module on: hexapod3's front feet find no ground past the edge, or
+// a foothold well below the one they left that fails its trial (the leg, pressed down while
+// its neighbours step, reaches its lowest position: a shin resting on the edge), and the
+// repeated failures make the robot walk back. It does not fall, and its centre never passes
+// the edge. (The paper also asks that it end turned away; on this placement it does not yet,
+// and genghis2 still falls: see docs/walking-experiments.md.)
+TEST(Driving, AtACliffHexapod3DetectsItAndDoesNotFall) {
+  const Scenario scenario = LoadShippedScenario("driving/cliff-hexapod3");
+  const double edge_x = scenario.terrain.at(0).x;
+  double front_most = -1e9;
+  DriveState last;
+  const RunResult r = RunScenario(scenario, [&](const TickView& tick) {
+    front_most = std::max(front_most, tick.metrics.displacement.x());
+    last = tick.state.drive;
+  });
+  RecordProperty("yaw_change_deg", std::to_string(r.metrics.yaw_change * 57.2958));
+  EXPECT_FALSE(r.metrics.fell);
+  EXPECT_GE(last.cliffs, 1);
+  EXPECT_LT(front_most, edge_x);
+}
+
 }  // namespace
 }  // namespace terrapod::sim

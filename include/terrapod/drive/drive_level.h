@@ -70,17 +70,12 @@ class DriveLevel {
   // `body_advance` how far it moved forward (m), as the balances moved it over the supporting
   // feet.
   DriveCommand Step(const SensorFrame& frame, const DriveCommand& external,
-                    const TerrainState& terrain, double body_turn, double body_advance,
-                    double dt, DriveState& state) const noexcept;
+                    const TerrainState& terrain, double body_turn, double body_advance, double dt,
+                    DriveState& state) const noexcept;
 
  private:
-  // whether leg i leads when walking in `direction` (+1 forward, -1 backward)
-  bool Leads(int leg, double direction) const noexcept;
-
   RobotModel robot_;
   DriveConfig config_;
-  double front_x_ = 0.0;  // the foremost and hindmost mount positions (body x, m)
-  double rear_x_ = 0.0;
 };
 
 }  // namespace terrapod

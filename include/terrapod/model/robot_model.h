@@ -104,6 +104,9 @@ struct RobotModel {
   double TotalMass() const;
   // True when every leg has 2 joints (the Genghis II case of the paper).
   bool HasTwoJointLegs() const;
+  // Whether leg `leg` is in the leading row walking in `direction` (+1 forward, -1 backward):
+  // its mount is within 1 cm in x of the foremost (hindmost) mount.
+  bool Leads(int leg, double direction) const;
 };
 
 // Sets a leg's mount yaw (rad) and the values derived from it.

@@ -40,6 +40,11 @@ struct TerrainConfig {
   // something is in the way. (At collision_lag's 8 mm, more positions were given up too soon
   // and hexapod3 crossed 4 cm rough ground slower.)
   double search_lag = 0.012;
+  // A leading leg's foothold found more than trial_depth (m) below the one its step left is on
+  // trial until it has carried the body while the leg's neighbours stepped
+  // (foothold_trial.h). Deeper than 4 cm rough ground reaches from one foothold to the next,
+  // shallower than a leg resting on an edge beyond which it found nothing.
+  double trial_depth = 0.06;
   // Leg collision avoidance: a foot lagging its command by collision_lag (m) along a horizontal
   // move is blocked; it skips by backing off skip_back and lifting skip_lift (m). Horizontal
   // moves go at shift_speed (m/s), with the foot lifted shift_lift (m) off the ground.

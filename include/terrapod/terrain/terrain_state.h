@@ -41,6 +41,10 @@ struct LegTerrainState {
   // a step that finds no ground can be undone onto ground known to bear the foot
   Vec3 step_origin = Vec3::Zero();
   bool lifting = false;  // a move's foot still rising to its travel height
+  // a foothold the leg stepped onto, on trial until it has carried the body while the
+  // neighbours stepped (foothold_proof.h); step_origin is kept meanwhile
+  bool on_trial = false;
+  bool trial_neighbours_lifted = false;  // a neighbour has stepped since the landing
 };
 
 struct TerrainState {

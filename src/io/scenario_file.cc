@@ -87,6 +87,7 @@ constexpr Range kSupportFraction{.lo = 0, .hi = 1, .open_lo = true};
 constexpr Range kSearchStep{.lo = 0, .hi = 0.2, .open_lo = true};
 constexpr Range kExtremeDescent{.lo = 0, .hi = 0.2};
 constexpr Range kCollisionLag{.lo = 0.002, .hi = 0.05};
+constexpr Range kTrialDepth{.lo = 0.01, .hi = 1};  // 1 m: no foothold is ever on trial
 constexpr int kMaxSearchPositions = 64;
 constexpr Range kStepLift{.lo = 0, .hi = 0.3, .open_lo = true};
 constexpr Range kPeriod{.lo = 0.05, .hi = 60};
@@ -378,7 +379,8 @@ TerrainConfig ReadTerrainLevel(const YamlReader& map) {
   map.ExpectKeys({"ground_accommodation", "foothold_search", "leg_collision_avoidance",
                   "slope_adaptation", "slope_mode", "obstacle_avoidance", "extreme_situations",
                   "support_fraction", "descent_speed", "search_step", "search_positions",
-                  "extreme_descent", "collision_lag", "paused_step_descent_speed"});
+                  "extreme_descent", "collision_lag", "paused_step_descent_speed",
+                  "trial_depth"});
   TerrainConfig config;
   config.support_fraction =
       Checked(map, "support_fraction", kSupportFraction, "", config.support_fraction);
@@ -395,6 +397,7 @@ TerrainConfig ReadTerrainLevel(const YamlReader& map) {
   config.extreme_descent =
       Checked(map, "extreme_descent", kExtremeDescent, "m", config.extreme_descent);
   config.collision_lag = Checked(map, "collision_lag", kCollisionLag, "m", config.collision_lag);
+  config.trial_depth = Checked(map, "trial_depth", kTrialDepth, "m", config.trial_depth);
   for (auto [key, value] : {std::pair{"ground_accommodation", &config.ground_accommodation},
                             {"foothold_search", &config.foothold_search},
                             {"leg_collision_avoidance", &config.leg_collision_avoidance},

@@ -243,6 +243,15 @@ std::string BuildMjcf(const RobotModel& robot, const Scenario& scenario, const T
   x << "  <option timestep=\"" << Num(ph.timestep)
     << "\" integrator=\"Euler\" gravity=\"0 0 -9.81\"/>\n";
   x << "  <visual><global offwidth=\"1920\" offheight=\"1080\"/></visual>\n";
+  // the scene's size for the renderer (its near and far planes and its shadows scale with it):
+  // the height field's, not that of the skirts 50 m out, which would clip the robot away
+  {
+    const auto& f = hf.bounds;
+    const double extent =
+        std::max(1.0, 0.5 * std::hypot(f.x_max - f.x_min, f.y_max - f.y_min));
+    x << "  <statistic center=\"" << Vec((f.x_min + f.x_max) / 2, (f.y_min + f.y_max) / 2, 0)
+      << "\" extent=\"" << Num(extent) << "\"/>\n";
+  }
   x << "  <default>\n    <geom friction=\"" << Num(ph.friction) << " 0.005 0.0001\" solref=\""
     << Num(ph.contact_timeconst) << " " << Num(ph.contact_dampratio)
     << "\" rgba=\"0.8 0.6 0.2 1\"/>\n    <joint armature=\"0.0005\"/>\n"

@@ -115,6 +115,25 @@ TEST(World, TheGroundGoesOnBeyondTheHeightField) {
   EXPECT_NEAR(GroundUnder(over, 0.0, over.hfield().bounds.y_max + 3), 0.0, 1e-3);
 }
 
+// The renderer scales its near clipping plane with the model's extent: the skirts, 50 m out,
+// must not count in it, or the camera (about a metre from the body) clips the robot away.
+TEST(World, TheRenderersNearPlaneLeavesTheRobotInView) {
+  const RobotModel robot = LoadRobotFile(ResolveRobotPath("genghis2"));
+  Scenario rough = FlatScenario("genghis2");
+  TerrainFeature patch;
+  patch.type = TerrainFeature::Type::kRough;
+  patch.x_range = {0.2, 2.0};
+  patch.amplitude = 0.02;
+  patch.cell = 0.05;
+  rough.terrain = {patch};
+  for (const Scenario& scenario : {FlatScenario("genghis2"), rough}) {
+    const World world(robot, scenario);
+    const mjModel* m = world.model();
+    EXPECT_LT(m->vis.map.znear * m->stat.extent, 0.1);  // m
+    EXPECT_GT(m->vis.map.zfar * m->stat.extent, 10.0);  // m: the field stays in view
+  }
+}
+
 TEST(ServoModel, SlewsNoFasterThanTheServoSpeedLimit) {
   const RobotModel robot = LoadRobotFile(ResolveRobotPath("genghis2"));
   World world(robot, FlatScenario("genghis2"));

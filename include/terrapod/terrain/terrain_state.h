@@ -42,7 +42,7 @@ struct LegTerrainState {
   Vec3 step_origin = Vec3::Zero();
   bool lifting = false;  // a move's foot still rising to its travel height
   // a foothold the leg stepped onto, on trial until it has carried the body while the
-  // neighbours stepped (foothold_proof.h); step_origin is kept meanwhile
+  // neighbours stepped (foothold_trial.h); step_origin is kept meanwhile
   bool on_trial = false;
   bool trial_neighbours_lifted = false;  // a neighbour has stepped since the landing
 };

@@ -25,7 +25,7 @@ struct RunMetrics {
   double yaw_change = 0.0;  // rad, unwrapped
   double mean_yaw_rate = 0.0;
   std::array<int, kMaxLegs> steps{};
-  std::array<int, kMaxLegs> foothold_failures{};  // foothold searches that found no ground
+  std::array<int, kMaxLegs> foothold_failures{};  // searches that found no ground, failed trials
   std::array<int, kMaxLegs> skips{};              // skipping manoeuvres over obstacles
   int leg_count = 0;
   int rule1_violations = 0;

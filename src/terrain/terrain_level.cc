@@ -50,7 +50,8 @@ Vec6 TerrainLevel::Step(const SensorFrame& frame, double dt, PostureCommand& com
     JointAngles& q = command.q[i];
     Vec3& p = command.feet.p_BF[i];
     if (s.support == Support::kLoaded) s.searching = false;  // ground found, wherever it was
-    // Rule 1: a supporting leg is not lowered while a neighbour is stepping
+    // Rule 1: a supporting leg is not lowered while a neighbour is stepping (unless its
+    // foothold is on trial: the neighbours' steps are the trial)
     bool neighbour_stepping = false;
     for (int j : robot.Neighbours(i)) neighbour_stepping |= state.legs[j].stepping;
     UpdateFootholdTrial(s, neighbour_stepping);
@@ -77,8 +78,7 @@ Vec6 TerrainLevel::Step(const SensorFrame& frame, double dt, PostureCommand& com
             s.stepping && paused_descent_ ? config_.paused_step_descent_speed : descent;
         if (AccommodateLeg(leg, levers_[i], speed, dt, s, q, p) && config_.foothold_search) {
           if (s.on_trial) {
-            const auto neighbours = robot.Neighbours(i);
-            OnFootholdFailed(s, neighbours, state.legs);
+            OnFootholdFailed(s, robot.Neighbours(i), state.legs);
           } else if (s.searching) {
             NextSearchPosition(leg, config_, s);
           } else {

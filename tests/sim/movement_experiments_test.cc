@@ -119,25 +119,40 @@ TEST_P(TurnsOnTheSpot, LeftWithoutWandering) {
 INSTANTIATE_TEST_SUITE_P(Robots, TurnsOnTheSpot, ::testing::Values("genghis2", "hexapod3"),
                          ParamName());
 
+// A driving scenario's run: its result, the farthest the body got from the start along x, the
+// driving module's state at the end, and the x of the scenario's first terrain feature.
+struct DrivingRun {
+  RunResult result;
+  double front_most = -1e9;
+  DriveState last;
+  double feature_x = 0.0;
+};
+
+DrivingRun RunDriving(const std::string& name) {
+  const Scenario scenario = LoadShippedScenario(name);
+  DrivingRun run;
+  run.feature_x = scenario.terrain.at(0).x;
+  run.result = RunScenario(scenario, [&run](const TickView& tick) {
+    run.front_most = std::max(run.front_most, tick.metrics.displacement.x());
+    run.last = tick.state.drive;
+  });
+  ::testing::Test::RecordProperty("yaw_change_deg",
+                                  std::to_string(run.result.metrics.yaw_change * 57.2958));
+  return run;
+}
+
 // A wall ahead, the driving module on: both whiskers touch, the robot slows and backs off; a
 // single whisker turns it away (the stroke on the other side shortened). It does not climb
 // the wall (its centre stays 15 cm short of it, 0.20 m being half its length), does not fall,
 // and ends turned away by more than 30 degrees.
 TEST(Driving, AtAWallTheWhiskersMakeGenghis2BackOffAndTurnAway) {
-  const Scenario scenario = LoadShippedScenario("driving/wall-genghis2");
-  const double wall_x = scenario.terrain.at(0).x;
-  double front_most = -1e9;
-  DriveState last;
-  const RunResult r = RunScenario(scenario, [&](const TickView& tick) {
-    front_most = std::max(front_most, tick.metrics.displacement.x());
-    last = tick.state.drive;
-  });
-  RecordProperty("yaw_change_deg", std::to_string(r.metrics.yaw_change * 57.2958));
-  EXPECT_FALSE(r.metrics.fell);
-  EXPECT_GE(last.back_offs, 1);
-  EXPECT_GE(last.avoid_turns, 1);
-  EXPECT_LT(front_most, wall_x - 0.15);
-  EXPECT_GT(std::abs(r.metrics.yaw_change), 30.0 * M_PI / 180);
+  const DrivingRun run = RunDriving("driving/wall-genghis2");
+  const RunMetrics& m = run.result.metrics;
+  EXPECT_FALSE(m.fell);
+  EXPECT_GE(run.last.back_offs, 1);
+  EXPECT_GE(run.last.avoid_turns, 1);
+  EXPECT_LT(run.front_most, run.feature_x - 0.15);
+  EXPECT_GT(std::abs(m.yaw_change), 30.0 * M_PI / 180);
 }
 
 // A cliff ahead, the driving module on: hexapod3's front feet find no ground past the edge, or
@@ -147,18 +162,10 @@ TEST(Driving, AtAWallTheWhiskersMakeGenghis2BackOffAndTurnAway) {
 // the edge. (The paper also asks that it end turned away; on this placement it does not yet,
 // and genghis2 still falls: see docs/walking-experiments.md.)
 TEST(Driving, AtACliffHexapod3DetectsItAndDoesNotFall) {
-  const Scenario scenario = LoadShippedScenario("driving/cliff-hexapod3");
-  const double edge_x = scenario.terrain.at(0).x;
-  double front_most = -1e9;
-  DriveState last;
-  const RunResult r = RunScenario(scenario, [&](const TickView& tick) {
-    front_most = std::max(front_most, tick.metrics.displacement.x());
-    last = tick.state.drive;
-  });
-  RecordProperty("yaw_change_deg", std::to_string(r.metrics.yaw_change * 57.2958));
-  EXPECT_FALSE(r.metrics.fell);
-  EXPECT_GE(last.cliffs, 1);
-  EXPECT_LT(front_most, edge_x);
+  const DrivingRun run = RunDriving("driving/cliff-hexapod3");
+  EXPECT_FALSE(run.result.metrics.fell);
+  EXPECT_GE(run.last.cliffs, 1);
+  EXPECT_LT(run.front_most, run.feature_x);
 }
 
 }  // namespace

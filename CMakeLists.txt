@@ -23,6 +23,7 @@ find_package(glfw3 3.3 REQUIRED)
 # One library per folder; the links below are the architecture's dependency graph.
 add_library(terrapod_model
   src/model/leg_kinematics.cc
+  src/model/range_sensors.cc
   src/model/robot_model.cc)
 target_include_directories(terrapod_model PUBLIC include)
 target_link_libraries(terrapod_model PUBLIC Eigen3::Eigen)

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "terrapod/model/leg_kinematics.h"
+#include "terrapod/model/range_sensors.h"
 
 namespace terrapod::sim {
 namespace {
@@ -95,11 +96,10 @@ void WriteBodySensorsSites(std::ostringstream& x, const RobotModel& robot) {
     }
   }
   // infrared range sensors: two looking ahead, two looking down ahead (for drops)
-  const Vec3 dirs[4] = {Vec3(1, 0.15, 0), Vec3(1, -0.15, 0), Vec3(1, 0.2, -1), Vec3(1, -0.2, -1)};
   for (int k = 0; k < s.range_sensors; ++k) {
-    x << "      <site name=\"ir" << k << "_site\" pos=\""
-      << Vec(h.x(), (k % 2 == 0 ? 1 : -1) * h.y() * 0.5, 0) << "\" quat=\"" << QuatZTo(dirs[k])
-      << "\" size=\"0.003\"/>\n";
+    const RangeSensorMount mount = RangeSensor(robot.body, k);
+    x << "      <site name=\"ir" << k << "_site\" pos=\"" << Vec(mount.p_B) << "\" quat=\""
+      << QuatZTo(mount.direction_B) << "\" size=\"0.003\"/>\n";
   }
 }
 
@@ -247,8 +247,7 @@ std::string BuildMjcf(const RobotModel& robot, const Scenario& scenario, const T
   // the height field's, not that of the skirts 50 m out, which would clip the robot away
   {
     const auto& f = hf.bounds;
-    const double extent =
-        std::max(1.0, 0.5 * std::hypot(f.x_max - f.x_min, f.y_max - f.y_min));
+    const double extent = std::max(1.0, 0.5 * std::hypot(f.x_max - f.x_min, f.y_max - f.y_min));
     x << "  <statistic center=\"" << Vec((f.x_min + f.x_max) / 2, (f.y_min + f.y_max) / 2, 0)
       << "\" extent=\"" << Num(extent) << "\"/>\n";
   }

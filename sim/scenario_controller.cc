@@ -63,6 +63,7 @@ ControllerConfig ConfigFor(const Scenario& scenario) {
   config.posture = scenario.posture_level;
   config.terrain = scenario.terrain_level;
   config.movement = scenario.movement;
+  config.drive = scenario.drive_level;
   return config;
 }
 

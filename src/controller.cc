@@ -90,8 +90,8 @@ JointTargets Controller::Step(const SensorFrame& frame, const DriveCommand& comm
     // the feet did not slip
     const double body_turn = -state_.last_balance.step[kPhi];
     const double body_advance = -state_.last_balance.step[kX];
-    state_.driven =
-        drive_.Step(frame, command, state_.terrain, body_turn, body_advance, dt, state_.drive);
+    state_.driven = drive_.Step(frame, command, state_.command.feet, state_.terrain, body_turn,
+                                body_advance, dt, state_.drive);
   }
   if (config_.levels.movement && dt > 0.0) {
     movement_.Step(state_.driven, state_.command.feet, state_.movement, state_.terrain);

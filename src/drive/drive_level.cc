@@ -3,14 +3,74 @@
 #include <algorithm>
 #include <cmath>
 
+#include "terrapod/model/leg_kinematics.h"
+#include "terrapod/model/range_sensors.h"
+
 namespace terrapod {
 
+double DeepestReach(const RobotModel& robot) {
+  constexpr double kProbe = 0.002;  // m, the step of the probe down
+  constexpr double kDeepest = 1.0;  // m: no leg reaches farther
+  double least = kDeepest;
+  for (int i = 0; i < robot.leg_count; ++i) {
+    const LegModel& leg = robot.legs[i];
+    double depth = 0.0;
+    while (depth + kProbe < kDeepest) {
+      Vec3 target = leg.p_BF_reference;
+      target.z() -= depth + kProbe;
+      const IkResult ik = leg.joint_count == 3 ? InverseKinematics(leg, target)
+                                               : InverseKinematicsXZ(leg, target, leg.q_reference);
+      if (ik.status != IkStatus::kOk) break;
+      depth += kProbe;
+    }
+    least = std::min(least, leg.p_BM.z() - leg.p_BF_reference.z() + depth);
+  }
+  return least;
+}
+
 DriveLevel::DriveLevel(const RobotModel& robot, const DriveConfig& config)
-    : robot_(robot), config_(config) {}
+    : robot_(robot),
+      config_(config),
+      cliff_drop_(config.cliff_drop > 0.0 ? config.cliff_drop : DeepestReach(robot)) {}
+
+double DriveLevel::DropAhead(const SensorFrame& frame, const Posture& feet,
+                             const TerrainState& terrain, double& side) const noexcept {
+  // heights along the vertical, from the inclinometer (what it does not measure is taken as
+  // level), so a body pitched up at an obstacle does not take the ground far ahead for a drop
+  const double pitch = frame.has_pitch && std::isfinite(frame.pitch) ? frame.pitch : 0.0;
+  const double roll = frame.has_roll && std::isfinite(frame.roll) ? frame.roll : 0.0;
+  const auto height = [&](const Vec3& v) {  // body frame to up, about the body's origin
+    return -std::sin(pitch) * v.x() +
+           std::cos(pitch) * (std::sin(roll) * v.y() + std::cos(roll) * v.z());
+  };
+  // the ground it stands on: the lowest supporting foot (one may be up on an obstacle)
+  double ground = 1e9;
+  for (int i = 0; i < robot_.leg_count; ++i) {
+    if (terrain.legs[i].mode != LegTerrainMode::kSupport || !feet.p_BF[i].allFinite()) continue;
+    ground = std::min(ground, height(feet.p_BF[i]));
+  }
+  side = 0.0;
+  if (ground > 1e8) return 0.0;
+  double largest = 0.0;
+  const int sensors = std::min({frame.range_count, robot_.sensors.range_sensors, kMaxRangeSensors});
+  for (int k = 0; k < sensors; ++k) {
+    const RangeSensorMount mount = RangeSensor(robot_.body, k);
+    const double r = frame.range[k];
+    if (!mount.looks_down || std::isnan(r) || r < 0.0) continue;
+    // nothing within reach: the ground is at least as far as the sensor reads
+    const Vec3 hit = mount.p_B + std::min(r, robot_.sensors.range_max) * mount.direction_B;
+    const double drop = ground - height(hit);
+    if (drop > largest) {
+      largest = drop;
+      side = mount.side;
+    }
+  }
+  return largest;
+}
 
 DriveCommand DriveLevel::Step(const SensorFrame& frame, const DriveCommand& external,
-                              const TerrainState& terrain, double body_turn, double body_advance,
-                              double dt, DriveState& state) const noexcept {
+                              const Posture& feet, const TerrainState& terrain, double body_turn,
+                              double body_advance, double dt, DriveState& state) const noexcept {
   DriveCommand course = external;
   if (!std::isfinite(course.speed)) course.speed = 0.0;
   if (!std::isfinite(course.turn)) course.turn = 0.0;
@@ -43,11 +103,22 @@ DriveCommand DriveLevel::Step(const SensorFrame& frame, const DriveCommand& exte
   // a cliff overrides everything but the answer to an earlier one
   const bool answering_cliff =
       state.mode == DriveMode::kCliffBack || state.mode == DriveMode::kCliffTurn;
-  if (!answering_cliff && state.pending_failures >= config_.cliff_failures) {
+  // a drop ahead, while the robot walks toward it (backing off a wall, it looks away from
+  // where it goes)
+  double drop_side = 0.0;
+  const bool walking_ahead = config_.drop_sensing && course.speed > 0.0 && !answering_cliff &&
+                             state.mode != DriveMode::kBackOff;
+  const bool drop = walking_ahead && DropAhead(frame, feet, terrain, drop_side) > cliff_drop_;
+  state.drop_time = drop ? state.drop_time + dt : 0.0;
+  const bool drop_seen = state.drop_time >= config_.drop_confirm;
+  if (!answering_cliff && (drop_seen || state.pending_failures >= config_.cliff_failures)) {
     state.pending_failures = 0;
+    state.drop_time = 0.0;
     ++state.cliffs;
+    if (drop_seen) ++state.drops;
     // turn away from the side that found no ground (right if unknown)
-    state.turn_sign = failing_side > 0 ? -1.0 : (failing_side < 0 ? 1.0 : -1.0);
+    const double side = drop_seen ? drop_side : failing_side;
+    state.turn_sign = side > 0 ? -1.0 : (side < 0 ? 1.0 : -1.0);
     state.backed = 0.0;
     enter(DriveMode::kCliffBack);
   }

@@ -88,6 +88,7 @@ constexpr Range kSearchStep{.lo = 0, .hi = 0.2, .open_lo = true};
 constexpr Range kExtremeDescent{.lo = 0, .hi = 0.2};
 constexpr Range kCollisionLag{.lo = 0.002, .hi = 0.05};
 constexpr Range kTrialDepth{.lo = 0.01, .hi = 1};  // 1 m: no foothold is ever on trial
+constexpr Range kCliffDrop{.lo = 0.01, .hi = 2};
 constexpr int kMaxSearchPositions = 64;
 constexpr Range kStepLift{.lo = 0, .hi = 0.3, .open_lo = true};
 constexpr Range kPeriod{.lo = 0.05, .hi = 60};
@@ -379,8 +380,7 @@ TerrainConfig ReadTerrainLevel(const YamlReader& map) {
   map.ExpectKeys({"ground_accommodation", "foothold_search", "leg_collision_avoidance",
                   "slope_adaptation", "slope_mode", "obstacle_avoidance", "extreme_situations",
                   "support_fraction", "descent_speed", "search_step", "search_positions",
-                  "extreme_descent", "collision_lag", "paused_step_descent_speed",
-                  "trial_depth"});
+                  "extreme_descent", "collision_lag", "paused_step_descent_speed", "trial_depth"});
   TerrainConfig config;
   config.support_fraction =
       Checked(map, "support_fraction", kSupportFraction, "", config.support_fraction);
@@ -415,6 +415,15 @@ TerrainConfig ReadTerrainLevel(const YamlReader& map) {
       map["slope_mode"].Fail("parallel or level");
     }
   }
+  return config;
+}
+
+// the driving module's drop sensing: on or off, and its threshold (else the robot's)
+DriveConfig ReadDriveLevel(const YamlReader& map) {
+  map.ExpectKeys({"drop_sensing", "cliff_drop"});
+  DriveConfig config;
+  config.drop_sensing = map.BoolOr("drop_sensing", config.drop_sensing);
+  if (map["cliff_drop"].present()) config.cliff_drop = Checked(map["cliff_drop"], kCliffDrop, "m");
   return config;
 }
 
@@ -576,7 +585,7 @@ Scenario ParseScenarioYaml(const std::string& text, const std::string& file_name
   const YamlReader root = YamlReader::Parse(text, file_name);
   root.ExpectKeys({"name", "robot", "duration", "seed", "start", "levels", "terrain", "commands",
                    "faults", "goal", "physics", "terrain_level", "leg_moves", "controller",
-                   "fixed_tripod", "difficulty", "movement", "posture_level"});
+                   "fixed_tripod", "difficulty", "movement", "posture_level", "drive_level"});
   Scenario scenario;
   scenario.file = file_name;
   const YamlReader name = root["name"];
@@ -608,6 +617,7 @@ Scenario ParseScenarioYaml(const std::string& text, const std::string& file_name
   if (root["terrain_level"].present()) {
     scenario.terrain_level = ReadTerrainLevel(root["terrain_level"]);
   }
+  if (root["drive_level"].present()) scenario.drive_level = ReadDriveLevel(root["drive_level"]);
   if (root["leg_moves"].present()) {
     scenario.leg_moves = ReadLegMoves(root["leg_moves"], kMaxLegs);
   }

@@ -3,7 +3,11 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
+
 #include "terrapod/io/robot_file.h"
+#include "terrapod/model/range_sensors.h"
 
 namespace terrapod {
 namespace {
@@ -15,20 +19,21 @@ class DriveLevelTest : public ::testing::Test {
     frame_.has_whiskers = true;
   }
   DriveCommand Tick(double body_turn = 0.0, double body_advance = 0.0) {
-    return drive_.Step(frame_, ahead_, terrain_, body_turn, body_advance, kDt, state_);
+    return drive_.Step(frame_, ahead_, feet_, terrain_, body_turn, body_advance, kDt, state_);
   }
   static constexpr double kDt = 0.01;
   RobotModel robot_;
   DriveLevel drive_;
   DriveConfig config_;
   SensorFrame frame_;
+  Posture feet_;
   TerrainState terrain_;
   DriveState state_;
   DriveCommand ahead_{1.0, 0.0};
 };
 
 TEST_F(DriveLevelTest, WithNothingSensedTheExternalCommandPassesUnchanged) {
-  const DriveCommand c = drive_.Step(frame_, {0.4, -0.2}, terrain_, 0.0, 0.0, kDt, state_);
+  const DriveCommand c = drive_.Step(frame_, {0.4, -0.2}, feet_, terrain_, 0.0, 0.0, kDt, state_);
   EXPECT_EQ(c.speed, 0.4);
   EXPECT_EQ(c.turn, -0.2);
   EXPECT_EQ(state_.mode, DriveMode::kCruise);
@@ -100,6 +105,93 @@ TEST_F(DriveLevelTest, ACliffBackOffEndsAfterItsTimeIfTheOdometrySaysTheRobotIsN
   EXPECT_NEAR(t, config_.cliff_back_time, 2 * kDt);
   EXPECT_EQ(state_.mode, DriveMode::kCliffTurn);
   EXPECT_GT(Tick().turn, 0.0);  // away from the right
+}
+
+// The down-looking range sensors (sensors 2 and 3, left and right): where a ray from sensor k
+// meets flat ground `below` m under the supporting feet, with the body pitched by `pitch` (rad,
+// positive nose down) and level across.
+class DropSensing : public DriveLevelTest {
+ protected:
+  DropSensing() {
+    frame_.range_count = 4;
+    feet_.leg_count = robot_.leg_count;
+    for (int i = 0; i < robot_.leg_count; ++i) feet_.p_BF[i] = robot_.legs[i].p_BF_reference;
+    for (int k = 0; k < 4; ++k) frame_.range[k] = std::numeric_limits<double>::infinity();
+    Sees(0.0, 0.0);
+  }
+  void Sees(double left_below, double right_below, double pitch = 0.0) {
+    frame_.has_pitch = true;
+    frame_.pitch = pitch;
+    const auto up = [pitch](const Vec3& v) {
+      return -std::sin(pitch) * v.x() + std::cos(pitch) * v.z();
+    };
+    const double ground = up(robot_.legs[0].p_BF_reference);  // every reference foot is as low
+    for (int k : {2, 3}) {
+      const RangeSensorMount m = RangeSensor(robot_.body, k);
+      const double below = k == 2 ? left_below : right_below;
+      // up(p + r d) = ground - below
+      frame_.range[k] = (ground - below - up(m.p_B)) / up(m.direction_B);
+    }
+  }
+};
+
+TEST_F(DropSensing, TheDeepestReachOfGenghis2IsItsLegStraightDown) {
+  EXPECT_NEAR(DeepestReach(robot_), 0.10, 0.003);  // a 10 cm leg below a 1.5 cm coxa
+  EXPECT_NEAR(drive_.cliff_drop(), DeepestReach(robot_), 1e-12);
+}
+
+TEST_F(DropSensing, FlatGroundOrAStepWithinReachIsNoDrop) {
+  for (int k = 0; k < 300; ++k) Tick();
+  Sees(0.6 * drive_.cliff_drop(), 0.6 * drive_.cliff_drop());
+  for (int k = 0; k < 300; ++k) Tick();
+  EXPECT_EQ(state_.mode, DriveMode::kCruise);
+  EXPECT_EQ(state_.cliffs, 0);
+}
+
+TEST_F(DropSensing, ADropAheadOnTheLeftIsACliffOnceConfirmedAndTheRobotTurnsRight) {
+  Sees(drive_.cliff_drop() + 0.01, 0.0);
+  int ticks = 0;
+  for (; state_.mode != DriveMode::kCliffBack && ticks < 100; ++ticks) Tick();
+  EXPECT_NEAR(ticks * kDt, config_.drop_confirm, 1.5 * kDt);
+  EXPECT_EQ(state_.cliffs, 1);
+  EXPECT_EQ(state_.drops, 1);
+  EXPECT_LT(Tick().speed, 0.0);  // walking back
+  EXPECT_EQ(state_.turn_sign, -1.0);
+}
+
+TEST_F(DropSensing, NothingWithinReachIsADropAndAFlickerIsNot) {
+  frame_.range[3] = std::numeric_limits<double>::infinity();
+  Tick();
+  Sees(0.0, 0.0);  // one tick only: not confirmed
+  for (int k = 0; k < 100; ++k) Tick();
+  EXPECT_EQ(state_.cliffs, 0);
+  frame_.range[3] = std::numeric_limits<double>::infinity();
+  for (int k = 0; k < 20; ++k) Tick();
+  EXPECT_EQ(state_.drops, 1);
+  EXPECT_EQ(state_.turn_sign, 1.0);  // away from the right
+}
+
+// Pitched 25 degrees nose up (front legs up on an obstacle), the down-looking rays meet the
+// ground far ahead: the inclinometer says so. Without it the same readings would be a drop.
+TEST_F(DropSensing, APitchedBodyDoesNotTakeTheGroundFarAheadForADrop) {
+  Sees(0.0, 0.0, -25.0 * M_PI / 180);
+  for (int k = 0; k < 100; ++k) Tick();
+  EXPECT_EQ(state_.cliffs, 0);
+  frame_.has_pitch = false;
+  for (int k = 0; k < 100; ++k) Tick();
+  EXPECT_EQ(state_.drops, 1);
+}
+
+TEST_F(DropSensing, WalkingBackwardsOrWithDropSensingOffNoDropIsSeen) {
+  Sees(1.0, 1.0);
+  ahead_ = {-1.0, 0.0};
+  for (int k = 0; k < 100; ++k) Tick();
+  EXPECT_EQ(state_.cliffs, 0);
+  DriveConfig off;
+  off.drop_sensing = false;
+  const DriveLevel blind(robot_, off);
+  for (int k = 0; k < 100; ++k) blind.Step(frame_, {1.0, 0.0}, feet_, terrain_, 0, 0, kDt, state_);
+  EXPECT_EQ(state_.cliffs, 0);
 }
 
 }  // namespace

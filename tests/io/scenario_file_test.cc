@@ -308,6 +308,23 @@ TEST(ScenarioFileRejects, TerrainLevelAndMovementNumbersOutOfRange) {
   }
 }
 
+TEST(ScenarioFile, TheDriveLevelsDropSensingIsRead) {
+  const Scenario s = Parse(kMinimal + "drive_level: {drop_sensing: false, cliff_drop: 0.2}\n");
+  EXPECT_FALSE(s.drive_level.drop_sensing);
+  EXPECT_EQ(s.drive_level.cliff_drop, 0.2);
+  const Scenario plain = Parse(kMinimal);
+  EXPECT_TRUE(plain.drive_level.drop_sensing);
+  EXPECT_EQ(plain.drive_level.cliff_drop, 0.0);  // from the robot
+  for (const auto& [yaml, field] : std::vector<std::pair<std::string, std::string>>{
+           {"drive_level: {cliff_drop: 0}", "drive_level.cliff_drop"},
+           {"drive_level: {cliff_drop: 3}", "drive_level.cliff_drop"},
+           {"drive_level: {cliff_drop: .nan}", "drive_level.cliff_drop"},
+           {"drive_level: {drop_sensing: maybe}", "drive_level.drop_sensing"},
+           {"drive_level: {whiskers: false}", "drive_level.whiskers"}}) {
+    EXPECT_TRUE(RejectsAt(kMinimal + yaml + "\n", 3, field)) << yaml;
+  }
+}
+
 TEST(ScenarioFile, GoalsInEachForm) {
   EXPECT_EQ(Parse(kMinimal + "goal: none\n").goal.kind, Goal::Kind::kNone);
   EXPECT_EQ(Parse(kMinimal + "goal:\n").goal.kind, Goal::Kind::kNone);

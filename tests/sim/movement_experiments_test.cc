@@ -4,9 +4,12 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
+#include <tuple>
 
 #include "shipped_scenario.h"
 #include "sim/scenario_runner.h"
+#include "terrapod/io/robot_file.h"
 
 namespace terrapod::sim {
 namespace {
@@ -128,8 +131,7 @@ struct DrivingRun {
   double feature_x = 0.0;
 };
 
-DrivingRun RunDriving(const std::string& name) {
-  const Scenario scenario = LoadShippedScenario(name);
+DrivingRun RunDriving(const Scenario& scenario) {
   DrivingRun run;
   run.feature_x = scenario.terrain.at(0).x;
   run.result = RunScenario(scenario, [&run](const TickView& tick) {
@@ -140,6 +142,8 @@ DrivingRun RunDriving(const std::string& name) {
                                   std::to_string(run.result.metrics.yaw_change * 57.2958));
   return run;
 }
+
+DrivingRun RunDriving(const std::string& name) { return RunDriving(LoadShippedScenario(name)); }
 
 // A wall ahead, the driving module on: both whiskers touch, the robot slows and backs off; a
 // single whisker turns it away (the stroke on the other side shortened). It does not climb
@@ -155,18 +159,50 @@ TEST(Driving, AtAWallTheWhiskersMakeGenghis2BackOffAndTurnAway) {
   EXPECT_GT(std::abs(m.yaw_change), 30.0 * M_PI / 180);
 }
 
-// A cliff ahead, the driving module on: hexapod3's front feet find no ground past the edge, or
-// a foothold well below the one they left that fails its trial (the leg, pressed down while
-// its neighbours step, reaches its lowest position: a shin resting on the edge), and the
-// repeated failures make the robot walk back. It does not fall, and its centre never passes
-// the edge. (The paper also asks that it end turned away; on this placement it does not yet,
-// and genghis2 still falls: see docs/walking-experiments.md.)
-TEST(Driving, AtACliffHexapod3DetectsItAndDoesNotFall) {
-  const DrivingRun run = RunDriving("driving/cliff-hexapod3");
+// A cliff ahead, the driving module on, and the paper's cue alone (drop sensing off):
+// hexapod3's front feet find no ground past the edge, or a foothold well below the one they
+// left that fails its trial (the leg, pressed down while its neighbours step, reaches its
+// lowest position: a shin resting on the edge), and the repeated failures make the robot walk
+// back. It does not fall, and its centre never passes the edge. (It does not end turned away
+// on this placement, and genghis2 falls: see docs/walking-experiments.md.)
+TEST(Driving, AtACliffHexapod3sFootholdSearchesAloneDetectItAndItDoesNotFall) {
+  Scenario scenario = LoadShippedScenario("driving/cliff-hexapod3");
+  scenario.drive_level.drop_sensing = false;
+  const DrivingRun run = RunDriving(scenario);
   EXPECT_FALSE(run.result.metrics.fell);
   EXPECT_GE(run.last.cliffs, 1);
+  EXPECT_EQ(run.last.drops, 0);
   EXPECT_LT(run.front_most, run.feature_x);
 }
+
+// A cliff ahead, with the range sensors both robots have: the down-looking ones see the void
+// about a body height ahead of the front face, before any foot is over the edge; the robot
+// walks back, turns about 90 degrees and walks on along the edge. Neither robot falls, the
+// body's front never passes the edge, and each ends turned away by more than 60 degrees; at
+// the shipped placement (0.35 m) and two others.
+class CliffAhead : public ::testing::TestWithParam<std::tuple<std::string, double>> {};
+
+TEST_P(CliffAhead, TheRangeSensorsSeeItTheRobotTurnsAwayAndNeverFalls) {
+  const auto& [robot, edge] = GetParam();
+  Scenario scenario = LoadShippedScenario("driving/cliff-" + robot);
+  scenario.terrain.at(0).x = edge;
+  const DrivingRun run = RunDriving(scenario);
+  const double half_length = LoadRobotFile(scenario.robot_file).body.size.x() / 2;
+  RecordProperty("front_most_cm", std::to_string(run.front_most * 100));
+  EXPECT_FALSE(run.result.metrics.fell);
+  EXPECT_GE(run.last.drops, 1);
+  EXPECT_LT(run.front_most + half_length, edge);
+  EXPECT_GT(std::abs(run.result.metrics.yaw_change), 60.0 * M_PI / 180);
+}
+
+INSTANTIATE_TEST_SUITE_P(RobotsAndEdges, CliffAhead,
+                         ::testing::Combine(::testing::Values("genghis2", "hexapod3"),
+                                            ::testing::Values(0.30, 0.35, 0.45)),
+                         [](const ::testing::TestParamInfo<CliffAhead::ParamType>& info) {
+                           const int cm =
+                               static_cast<int>(std::lround(std::get<1>(info.param) * 100));
+                           return std::get<0>(info.param) + "_edge_" + std::to_string(cm) + "cm";
+                         });
 
 }  // namespace
 }  // namespace terrapod::sim

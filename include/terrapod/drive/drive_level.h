@@ -2,9 +2,9 @@
 // robot"): it turns the external command into the speed and turn the movement level executes,
 // with the paper's reflexes.
 //
-// Reads:  the external command (the course to hold), the whiskers, the terrain level's foothold
-//         failures per leg, and the body's turn and advance as the balances made them
-//         (odometry).
+// Reads:  the external command (the course to hold), the whiskers, the down-looking range
+//         sensors and the supporting feet, the terrain level's foothold failures per leg, and
+//         the body's turn and advance as the balances made them (odometry).
 // Writes: the speed and turn for the movement level; its own state (mode, timers, counts).
 //
 //   cruise    the external command, unchanged: by default straight ahead at full speed
@@ -13,7 +13,9 @@
 //   blocked   both whiskers touch: the speed falls progressively; if it lasts, back off
 //   back off  walk backwards for a while, then cruise again
 //   cliff     a leading leg's foothold failed repeatedly (its search found no ground, or the
-//             ground it found gave way): a cliff or ground that does not bear weight. Walk back
+//             ground it found gave way): a cliff or ground that does not bear weight; or, on a
+//             robot with down-looking range sensors (beyond the paper), one of them sees the
+//             ground ahead farther below the feet than the legs reach. Walk back
 //             a distance, then turn about 90 degrees away from the side of the failing leg,
 //             still backing (one side strokes back, the other holds: no foot steps toward the
 //             edge), both counted by odometry, then cruise again.
@@ -22,6 +24,7 @@
 #include <array>
 
 #include "terrapod/model/robot_model.h"
+#include "terrapod/posture/posture.h"
 #include "terrapod/robot_interface.h"
 #include "terrapod/terrain/terrain_state.h"
 
@@ -39,7 +42,21 @@ struct DriveConfig {
   double cliff_back_time = 30.0;      // s: ... or this long, if the odometry says less
   double cliff_turn = 1.5708;         // rad turned after walking back
   double cliff_turn_timeout = 40.0;   // s: give up turning (a leg stuck, the odometry lost)
+  // A drop seen ahead: ground more than cliff_drop (m) below the supporting feet where a
+  // down-looking range sensor looks (nothing within its reach counts as a drop), for
+  // drop_confirm (s) in a row while walking forward. cliff_drop 0: from the robot, as deep as
+  // its feet reach below their mounts (DeepestReach): ground deeper than that, the robot could
+  // reach only by lowering its body past the edge. Foothold searches find a cliff only once a
+  // foot is over it, where a 2-joint leg's shin can rest on the edge and read as support; the
+  // sensors see it a body height ahead of the front face.
+  bool drop_sensing = true;
+  double cliff_drop = 0.0;
+  double drop_confirm = 0.1;
 };
+
+// How far below its mount each leg can put its foot, the least of them (m): from the reference
+// foot straight down until the leg cannot follow.
+double DeepestReach(const RobotModel& robot);
 
 enum class DriveMode { kCruise, kAvoid, kBlocked, kBackOff, kCliffBack, kCliffTurn };
 const char* ToString(DriveMode mode);
@@ -56,26 +73,37 @@ struct DriveState {
   std::array<int, kMaxLegs> failures_seen{};  // each leg's foothold failures, last tick
   int pending_failures = 0;                   // leading-leg failures not yet reacted to ...
   double since_failure = 0.0;                 // ... and the time since the last of them, s
+  double drop_time = 0.0;                     // s a drop has been seen ahead, in a row
   // what the module has done, since the start
   int avoid_turns = 0;
   int back_offs = 0;
   int cliffs = 0;
+  int drops = 0;  // of the cliffs, those the range sensors saw
 };
 
 class DriveLevel {
  public:
   explicit DriveLevel(const RobotModel& robot, const DriveConfig& config = {});
 
-  // One tick. `body_turn` is how much the body turned left in this tick (rad), and
-  // `body_advance` how far it moved forward (m), as the balances moved it over the supporting
-  // feet.
-  DriveCommand Step(const SensorFrame& frame, const DriveCommand& external,
+  // One tick. `feet` is the commanded posture (body frame); `body_turn` is how much the body
+  // turned left in this tick (rad), and `body_advance` how far it moved forward (m), as the
+  // balances moved it over the supporting feet.
+  DriveCommand Step(const SensorFrame& frame, const DriveCommand& external, const Posture& feet,
                     const TerrainState& terrain, double body_turn, double body_advance, double dt,
                     DriveState& state) const noexcept;
 
+  // The drop threshold in use (m): the configured one, or the robot's.
+  double cliff_drop() const noexcept { return cliff_drop_; }
+
  private:
+  // The largest drop a down-looking range sensor sees ahead (m; 0 if none can tell), and the
+  // side of that sensor (+1 left, -1 right).
+  double DropAhead(const SensorFrame& frame, const Posture& feet, const TerrainState& terrain,
+                   double& side) const noexcept;
+
   RobotModel robot_;
   DriveConfig config_;
+  double cliff_drop_ = 0.0;
 };
 
 }  // namespace terrapod

@@ -112,6 +112,8 @@ struct Scenario {
   BalanceConfig posture_level;
   // which terrain mechanisms run (when the terrain level does), and some of their numbers
   TerrainConfig terrain_level;
+  // the driving module's drop sensing (when the drive level runs)
+  DriveConfig drive_level;
   std::vector<LegMove> leg_moves;  // sorted by t
   // the movement level's stroke, steps, initial tokens and imposed step order; the tokens and
   // order checked against the robot's neighbour ring on load

@@ -8,6 +8,14 @@
 
 namespace terrapod {
 
+namespace {
+// The default drop that is a cliff, in DeepestReach. Ground seen as deep as DeepestReach below
+// the feet can still be walked down: the sensors look 10 to 20 cm ahead, and there a 20 degree
+// slope, two 5 cm stairs or a hole read 10 cm deep for genghis2 on the course (and at 1 times
+// it turned away from all three). A cliff reads far deeper.
+constexpr double kDropFactor = 1.5;
+}  // namespace
+
 double DeepestReach(const RobotModel& robot) {
   constexpr double kProbe = 0.002;  // m, the step of the probe down
   constexpr double kDeepest = 1.0;  // m: no leg reaches farther
@@ -31,7 +39,8 @@ double DeepestReach(const RobotModel& robot) {
 DriveLevel::DriveLevel(const RobotModel& robot, const DriveConfig& config)
     : robot_(robot),
       config_(config),
-      cliff_drop_(config.cliff_drop > 0.0 ? config.cliff_drop : DeepestReach(robot)) {}
+      cliff_drop_(config.cliff_drop > 0.0 ? config.cliff_drop : kDropFactor * DeepestReach(robot)) {
+}
 
 double DriveLevel::DropAhead(const SensorFrame& frame, const Posture& feet,
                              const TerrainState& terrain, double& side) const noexcept {

@@ -137,7 +137,7 @@ class DropSensing : public DriveLevelTest {
 
 TEST_F(DropSensing, TheDeepestReachOfGenghis2IsItsLegStraightDown) {
   EXPECT_NEAR(DeepestReach(robot_), 0.10, 0.003);  // a 10 cm leg below a 1.5 cm coxa
-  EXPECT_NEAR(drive_.cliff_drop(), DeepestReach(robot_), 1e-12);
+  EXPECT_NEAR(drive_.cliff_drop(), 1.5 * DeepestReach(robot_), 1e-12);
 }
 
 TEST_F(DropSensing, FlatGroundOrAStepWithinReachIsNoDrop) {
@@ -171,10 +171,11 @@ TEST_F(DropSensing, NothingWithinReachIsADropAndAFlickerIsNot) {
   EXPECT_EQ(state_.turn_sign, 1.0);  // away from the right
 }
 
-// Pitched 25 degrees nose up (front legs up on an obstacle), the down-looking rays meet the
-// ground far ahead: the inclinometer says so. Without it the same readings would be a drop.
+// Pitched 30 degrees nose up (front legs up on an obstacle), the down-looking rays meet the
+// ground at the front feet's level far ahead: the inclinometer says so. Without it the same
+// readings would be a drop.
 TEST_F(DropSensing, APitchedBodyDoesNotTakeTheGroundFarAheadForADrop) {
-  Sees(0.0, 0.0, -25.0 * M_PI / 180);
+  Sees(0.0, 0.0, -30.0 * M_PI / 180);
   for (int k = 0; k < 100; ++k) Tick();
   EXPECT_EQ(state_.cliffs, 0);
   frame_.has_pitch = false;

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <tuple>
 
@@ -202,6 +203,29 @@ INSTANTIATE_TEST_SUITE_P(RobotsAndEdges, CliffAhead,
                            const int cm =
                                static_cast<int>(std::lround(std::get<1>(info.param) * 100));
                            return std::get<0>(info.param) + "_edge_" + std::to_string(cm) + "cm";
+                         });
+
+// The other side of drop sensing: ground that descends ahead but can be walked down is no
+// cliff. genghis2, the drive level on, walks down a 20 degree slope and 5 cm stairs of the
+// benchmark course to their goals, seeing no drop.
+class WalkableDescent : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(WalkableDescent, WithTheDriveLevelOnIsNoCliff) {
+  Scenario scenario = LoadShippedScenario("course/" + GetParam());
+  scenario.levels.drive = true;
+  const DrivingRun run = RunDriving(scenario);
+  EXPECT_FALSE(run.result.metrics.fell);
+  EXPECT_EQ(run.last.drops, 0);
+  EXPECT_TRUE(run.result.metrics.goal_time.has_value());
+}
+
+INSTANTIATE_TEST_SUITE_P(Genghis2, WalkableDescent,
+                         ::testing::Values("slopes/slope-down-20deg-genghis2",
+                                           "stairs/stairs-down-5cm-genghis2"),
+                         [](const ::testing::TestParamInfo<std::string>& info) {
+                           std::string name = info.param.substr(info.param.find('/') + 1);
+                           for (char& c : name) c = std::isalnum(c) ? c : '_';
+                           return name;
                          });
 
 }  // namespace

@@ -44,9 +44,9 @@ struct DriveConfig {
   double cliff_turn_timeout = 40.0;   // s: give up turning (a leg stuck, the odometry lost)
   // A drop seen ahead: ground more than cliff_drop (m) below the supporting feet where a
   // down-looking range sensor looks (nothing within its reach counts as a drop), for
-  // drop_confirm (s) in a row while walking forward. cliff_drop 0: from the robot, as deep as
-  // its feet reach below their mounts (DeepestReach): ground deeper than that, the robot could
-  // reach only by lowering its body past the edge. Foothold searches find a cliff only once a
+  // drop_confirm (s) in a row while walking forward. cliff_drop 0: from the robot, half again
+  // as deep as its feet reach below their mounts (DeepestReach; ground seen that deep ahead is
+  // not walked down, a slope or stairs read less). Foothold searches find a cliff only once a
   // foot is over it, where a 2-joint leg's shin can rest on the edge and read as support; the
   // sensors see it a body height ahead of the front face.
   bool drop_sensing = true;

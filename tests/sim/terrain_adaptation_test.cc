@@ -60,6 +60,9 @@ TEST_P(TerrainAdaptation, ReleasedOnUnevenGroundSettlesOnAllFeet) {
 }
 
 // One leg on a 13 cm step, the others on flat ground: all feet in contact, body stable.
+// Known hole (eighth session, docs/walking-experiments.md): for genghis2 this passes only
+// because the release throws the robot off the step (its raised 2-joint leg's shin starts
+// inside the box's edge); released cleanly, genghis2 does not settle on 8 cm or more.
 TEST_P(TerrainAdaptation, OneLegOnAThirteenCentimetreStepSettlesOnAllFeet) {
   ExpectSettledOnAllFeet(RunExperiment("step-under-leg-" + GetParam()), 15.0);
 }

@@ -15,7 +15,7 @@
 //   cliff     a leading leg's foothold failed repeatedly (its search found no ground, or the
 //             ground it found gave way): a cliff or ground that does not bear weight; or, on a
 //             robot with down-looking range sensors (beyond the paper), one of them sees the
-//             ground ahead farther below the feet than the legs reach. Walk back
+//             ground ahead deeper below the feet than cliff_drop, beyond the legs' reach. Walk back
 //             a distance, then turn about 90 degrees away from the side of the failing leg,
 //             still backing (one side strokes back, the other holds: no foot steps toward the
 //             edge), both counted by odometry, then cruise again.
@@ -42,9 +42,10 @@ struct DriveConfig {
   double cliff_back_time = 30.0;      // s: ... or this long, if the odometry says less
   double cliff_turn = 1.5708;         // rad turned after walking back
   double cliff_turn_timeout = 40.0;   // s: give up turning (a leg stuck, the odometry lost)
-  // A drop seen ahead: ground more than cliff_drop (m) below the supporting feet where a
-  // down-looking range sensor looks (nothing within its reach counts as a drop), for
-  // drop_confirm (s) in a row while walking forward. cliff_drop 0: from the robot, half again
+  // A drop seen ahead (unless drop_sensing is off): ground more than cliff_drop (m) below the
+  // lowest supporting foot where a down-looking range sensor looks (nothing within its reach
+  // counts as a drop), for drop_confirm (s) in a row while walking forward, is a cliff; the
+  // turn is away from that sensor's side. cliff_drop 0: from the robot, half again
   // as deep as its feet reach below their mounts (DeepestReach; ground seen that deep ahead is
   // not walked down, a slope or stairs read less). Foothold searches find a cliff only once a
   // foot is over it, where a 2-joint leg's shin can rest on the edge and read as support; the

@@ -4,7 +4,6 @@
 #include <cmath>
 
 #include "terrapod/model/leg_kinematics.h"
-#include "terrapod/model/range_sensors.h"
 
 namespace terrapod {
 
@@ -40,6 +39,7 @@ DriveLevel::DriveLevel(const RobotModel& robot, const DriveConfig& config)
     : robot_(robot),
       config_(config),
       cliff_drop_(config.cliff_drop > 0.0 ? config.cliff_drop : kDropFactor * DeepestReach(robot)) {
+  for (int k = 0; k < kMaxRangeSensors; ++k) range_sensors_[k] = RangeSensor(robot.body, k);
 }
 
 double DriveLevel::DropAhead(const SensorFrame& frame, const Posture& feet,
@@ -63,7 +63,7 @@ double DriveLevel::DropAhead(const SensorFrame& frame, const Posture& feet,
   double largest = 0.0;
   const int sensors = std::min({frame.range_count, robot_.sensors.range_sensors, kMaxRangeSensors});
   for (int k = 0; k < sensors; ++k) {
-    const RangeSensorMount mount = RangeSensor(robot_.body, k);
+    const RangeSensorMount& mount = range_sensors_[k];
     const double r = frame.range[k];
     if (!mount.looks_down || std::isnan(r) || r < 0.0) continue;
     // nothing within reach: the ground is at least as far as the sensor reads
@@ -127,7 +127,7 @@ DriveCommand DriveLevel::Step(const SensorFrame& frame, const DriveCommand& exte
     if (drop_seen) ++state.drops;
     // turn away from the side that found no ground (right if unknown)
     const double side = drop_seen ? drop_side : failing_side;
-    state.turn_sign = side > 0 ? -1.0 : (side < 0 ? 1.0 : -1.0);
+    state.turn_sign = side < 0 ? 1.0 : -1.0;
     state.backed = 0.0;
     enter(DriveMode::kCliffBack);
   }

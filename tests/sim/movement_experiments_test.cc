@@ -4,7 +4,6 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <cctype>
 #include <cmath>
 #include <tuple>
 
@@ -222,11 +221,7 @@ TEST_P(WalkableDescent, WithTheDriveLevelOnIsNoCliff) {
 INSTANTIATE_TEST_SUITE_P(Genghis2, WalkableDescent,
                          ::testing::Values("slopes/slope-down-20deg-genghis2",
                                            "stairs/stairs-down-5cm-genghis2"),
-                         [](const ::testing::TestParamInfo<std::string>& info) {
-                           std::string name = info.param.substr(info.param.find('/') + 1);
-                           for (char& c : name) c = std::isalnum(c) ? c : '_';
-                           return name;
-                         });
+                         ParamName());
 
 }  // namespace
 }  // namespace terrapod::sim

@@ -2,6 +2,7 @@
 // parameterised case after its parameter (gtest allows no '-' in names).
 #pragma once
 
+#include <cctype>
 #include <string>
 
 #include "terrapod/io/scenario_file.h"
@@ -14,7 +15,7 @@ inline Scenario LoadShippedScenario(const std::string& name) {
 }
 
 inline std::string TestNameOf(std::string name) {
-  for (char& c : name) c = c == '-' ? '_' : c;
+  for (char& c : name) c = std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
   return name;
 }
 

@@ -23,6 +23,7 @@
 
 #include <array>
 
+#include "terrapod/model/range_sensors.h"
 #include "terrapod/model/robot_model.h"
 #include "terrapod/posture/posture.h"
 #include "terrapod/robot_interface.h"
@@ -105,6 +106,7 @@ class DriveLevel {
   RobotModel robot_;
   DriveConfig config_;
   double cliff_drop_ = 0.0;
+  std::array<RangeSensorMount, kMaxRangeSensors> range_sensors_{};  // where each looks
 };
 
 }  // namespace terrapod

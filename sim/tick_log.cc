@@ -5,8 +5,25 @@
 #include <cstring>
 
 #include "terrapod/io/input_error.h"
+#include "terrapod/terrain/foot_support.h"
+#include "terrapod/terrain/terrain_state.h"
 
 namespace terrapod::sim {
+namespace {
+
+const char* SupportName(Support support) {
+  switch (support) {
+    case Support::kLoaded:
+      return "loaded";
+    case Support::kUnloaded:
+      return "unloaded";
+    case Support::kUnknown:
+      break;
+  }
+  return "unknown";
+}
+
+}  // namespace
 
 TickLog::TickLog(const std::string& path, const RobotModel& robot)
     : path_(path), out_(path), leg_count_(robot.leg_count) {
@@ -18,6 +35,13 @@ TickLog::TickLog(const std::string& path, const RobotModel& robot)
          << "target_z";
     for (int j = 0; j < kMaxJointsPerLeg; ++j) out_ << "," << l << "q" << j;
     for (int j = 0; j < kMaxJointsPerLeg; ++j) out_ << "," << l << "load" << j;
+    out_ << "," << l << "support," << l << "foot_x," << l << "foot_y," << l << "foot_z";
+  }
+  // the terrain level's body positioning, one bias per mechanism and degree of freedom
+  for (const char* mechanism : {"slope", "obstacle", "extreme"}) {
+    for (const char* dof : {"x", "y", "z", "yaw", "pitch", "roll"}) {
+      out_ << "," << mechanism << "_bias_" << dof;
+    }
   }
   // the token shared by each pair of ring neighbours, named after the two legs
   for (int k = 0; k < robot.leg_count; ++k) {
@@ -48,6 +72,14 @@ void TickLog::Write(const TickView& tick) {
       out_ << ",";
       if (j < joints) out_ << d->actuator_force[tick.world.leg(i).actuator[j]];
     }
+    // what the controller believes of the foot, next to where it really is
+    const mjtNum* foot = d->site_xpos + 3 * tick.world.leg(i).foot_site;
+    out_ << "," << SupportName(tick.state.terrain.legs[i].support) << "," << foot[0] << ","
+         << foot[1] << "," << foot[2];
+  }
+  const TerrainState& terrain = tick.state.terrain;
+  for (const Vec6* bias : {&terrain.slope_bias, &terrain.obstacle_bias, &terrain.extreme_bias}) {
+    for (int k = 0; k < kDofCount; ++k) out_ << "," << (*bias)[k];
   }
   for (int k = 0; k < leg_count_; ++k) out_ << "," << tick.state.movement.ring.Holder(k) + 1;
   out_ << "\n";

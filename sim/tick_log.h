@@ -1,7 +1,8 @@
 // The CSV log of a run, one row per control tick: time, body pose (world frame, m and rad, yaw
 // pitch roll as Rz Ry Rx), then per leg its phase, whether its foot touches the ground, its
-// foot target (body frame, m), its joint angles (rad) and loads (N m). Columns in
-// docs/results.md. Last, the holder of each token of the movement level's ring.
+// foot target (body frame, m), its joint angles (rad) and loads (N m), the support the terrain
+// level read and where the foot really is (world frame). Then the terrain level's body biases,
+// and last the holder of each token of the movement level's ring. Columns in docs/results.md.
 #pragma once
 
 #include <fstream>

@@ -25,7 +25,7 @@ terrapod_test(sim_tests unit sim/terrain_map_test.cc sim/sim_unit_test.cc
 terrapod_test(scenario_tests scenario sim/scenario_run_test.cc sim/terrain_adaptation_test.cc
   sim/walking_test.cc sim/movement_experiments_test.cc sim/paper_experiments_test.cc
   sim/input_hook_test.cc sim/fixed_tripod_walking_test.cc sim/token_start_test.cc
-  sim/step_order_test.cc sim/turning_radius_test.cc)
+  sim/step_order_test.cc sim/turning_radius_test.cc sim/tick_log_test.cc)
 
 # The command line: bad input is one line on stderr and exit status 2.
 set(bad ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad)

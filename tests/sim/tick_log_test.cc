@@ -1,0 +1,78 @@
+// The per-tick CSV log (`terrapod run --log`): its columns line up, and what it says of the feet
+// and of the body biases agrees with the terrain the robot stands on.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "shipped_scenario.h"
+#include "sim/scenario_runner.h"
+#include "sim/tick_log.h"
+#include "terrapod/io/robot_file.h"
+
+namespace terrapod::sim {
+namespace {
+
+std::vector<std::string> Cells(const std::string& line) {
+  std::vector<std::string> cells;
+  std::stringstream in(line);
+  for (std::string cell; std::getline(in, cell, ',');) cells.push_back(cell);
+  if (!line.empty() && line.back() == ',') cells.emplace_back();
+  return cells;
+}
+
+// Standing across a 15 degree slope: at the end every foot is read as loaded, touches the ground
+// and lies on the slope's surface (its tip's centre a foot radius above it), and slope adaptation
+// has shifted the body uphill while nothing touches the body.
+TEST(TickLog, SaysWhereTheFeetAreWhatTheLevelReadsAndHowTheBodyIsBiased) {
+  const Scenario scenario = LoadShippedScenario("terrain-adaptation/slope15-on-genghis2");
+  const std::string path = ::testing::TempDir() + "tick_log_test.csv";
+  const RobotModel robot = LoadRobotFile(scenario.robot_file);
+  {
+    TickLog log(path, robot);
+    RunScenario(scenario, [&](const TickView& tick) { log.Write(tick); });
+  }
+  std::ifstream in(path);
+  std::string line;
+  ASSERT_TRUE(std::getline(in, line));
+  const std::vector<std::string> header = Cells(line);
+  std::map<std::string, std::size_t> column;
+  for (std::size_t c = 0; c < header.size(); ++c) column[header[c]] = c;
+  for (const char* name : {"leg1_support", "leg6_foot_x", "leg6_foot_z", "slope_bias_x",
+                           "obstacle_bias_z", "extreme_bias_roll", "token_1_3"}) {
+    EXPECT_TRUE(column.count(name)) << name;
+  }
+  EXPECT_EQ(header.back(), "token_2_1");  // the tokens stay last
+
+  std::vector<std::string> last;
+  int rows = 0;
+  while (std::getline(in, line)) {
+    last = Cells(line);
+    ASSERT_EQ(last.size(), header.size()) << "row " << rows + 1;
+    ++rows;
+  }
+  EXPECT_EQ(rows, static_cast<int>(std::lround(scenario.duration / 0.01)));
+  auto value = [&](const std::string& name) { return std::stod(last.at(column.at(name))); };
+
+  const double slope_start = -1.0, angle = 15.0 * M_PI / 180.0;
+  for (int i = 1; i <= robot.leg_count; ++i) {
+    const LegModel& leg = robot.legs[i - 1];
+    const double foot_radius = leg.links[leg.joint_count - 1].radius;
+    const std::string l = "leg" + std::to_string(i) + "_";
+    EXPECT_EQ(last.at(column.at(l + "support")), "loaded") << l;
+    EXPECT_EQ(last.at(column.at(l + "contact")), "1") << l;
+    const double surface = (value(l + "foot_x") - slope_start) * std::tan(angle);
+    EXPECT_NEAR(value(l + "foot_z"), surface + foot_radius / std::cos(angle), 0.01) << l;
+  }
+  EXPECT_GT(value("slope_bias_x"), 0.005);  // uphill is ahead: the body moves forward
+  for (const char* dof : {"x", "y", "z", "yaw", "pitch", "roll"}) {
+    EXPECT_EQ(value(std::string("obstacle_bias_") + dof), 0.0) << dof;
+  }
+}
+
+}  // namespace
+}  // namespace terrapod::sim

@@ -1,5 +1,7 @@
 // The per-tick CSV log (`terrapod run --log`): its columns line up, and what it says of the feet
 // and of the body biases agrees with the terrain the robot stands on.
+#include "sim/tick_log.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -11,7 +13,6 @@
 
 #include "shipped_scenario.h"
 #include "sim/scenario_runner.h"
-#include "sim/tick_log.h"
 #include "terrapod/io/robot_file.h"
 
 namespace terrapod::sim {

@@ -73,7 +73,8 @@ TEST_P(SpeedFormula, MeanSpeedMatchesEquationEight) {
 // genghis2 with load sensing is left out: by this measure it walks 35% faster than eq. 8
 // predicts (reported in issue 5).
 INSTANTIATE_TEST_SUITE_P(Robots, SpeedFormula,
-                         ::testing::Values("hexapod3", "genghis2-contacts", "quadruped3"),
+                         ::testing::Values("hexapod3", "genghis2-contacts", "quadruped3",
+                                           "octopod3"),
                          ParamName());
 
 class Inversion : public ::testing::TestWithParam<std::string> {};
@@ -95,7 +96,8 @@ TEST_P(Inversion, ASuddenBackwardCommandExchangesTheTokensOnceAndTheRobotWalksBa
   EXPECT_LT(r.metrics.displacement.x(), x_at_inversion - 0.03);
 }
 
-INSTANTIATE_TEST_SUITE_P(Robots, Inversion, ::testing::Values("genghis2", "hexapod3"), ParamName());
+INSTANTIATE_TEST_SUITE_P(Robots, Inversion, ::testing::Values("genghis2", "hexapod3", "octopod3"),
+                         ParamName());
 
 // Opposite strokes on the two sides turn the robot on the spot, left for turn > 0. The paper's
 // Genghis II turns at about 8 deg/s; with foot switches ours does at least that. (Load-only
@@ -119,8 +121,8 @@ TEST_P(TurnsOnTheSpot, LeftWithoutWandering) {
   EXPECT_LT(r.metrics.displacement.norm(), 0.05);
 }
 
-INSTANTIATE_TEST_SUITE_P(Robots, TurnsOnTheSpot, ::testing::Values("genghis2", "hexapod3"),
-                         ParamName());
+INSTANTIATE_TEST_SUITE_P(Robots, TurnsOnTheSpot,
+                         ::testing::Values("genghis2", "hexapod3", "octopod3"), ParamName());
 
 // A driving scenario's run: its result, the farthest the body got from the start along x, the
 // driving module's state at the end, and the x of the scenario's first terrain feature.
@@ -196,7 +198,7 @@ TEST_P(CliffAhead, TheRangeSensorsSeeItTheRobotTurnsAwayAndNeverFalls) {
 }
 
 INSTANTIATE_TEST_SUITE_P(RobotsAndEdges, CliffAhead,
-                         ::testing::Combine(::testing::Values("genghis2", "hexapod3"),
+                         ::testing::Combine(::testing::Values("genghis2", "hexapod3", "octopod3"),
                                             ::testing::Values(0.30, 0.35, 0.45)),
                          [](const ::testing::TestParamInfo<CliffAhead::ParamType>& info) {
                            const int cm =

@@ -1,7 +1,8 @@
 // The paper's walking experiments on terrain, as scenario runs (scenarios/experiments/):
 // the emergent tripod gait and its resynchronisation after missed contact detections, rough
-// random ground, a 10 cm step up and a 7 cm obstacle under the left legs. What is not met yet
-// (steps down, genghis2 on the step and the obstacle) is in docs/walking-experiments.md.
+// random ground, 10 cm steps up and down and a 7 cm obstacle under the left legs, for the paper's
+// genghis2, the six-legged hexapod3 and the eight-legged octopod3. What is not met yet (genghis2
+// on the steps and the obstacle) is in docs/walking-experiments.md.
 #include <gtest/gtest.h>
 
 #include <vector>
@@ -17,7 +18,8 @@ namespace {
 class TripodGait : public ::testing::TestWithParam<std::string> {};
 
 // On smooth ground the free gait is a tripod, and it stays one when 5% of the contact
-// detections are missed (faults.missed_contact_rate: 0.05).
+// detections are missed (faults.missed_contact_rate: 0.05). On eight legs the same rules give
+// its analogue, two alternating groups of four (every other leg round the ring).
 TEST_P(TripodGait, EmergesOnSmoothGroundAndResynchronisesAfterMissedContacts) {
   for (const std::string& name :
        {"walking/flat-" + GetParam(), "experiments/missed-contacts-" + GetParam()}) {
@@ -29,7 +31,7 @@ TEST_P(TripodGait, EmergesOnSmoothGroundAndResynchronisesAfterMissedContacts) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Robots, TripodGait, ::testing::Values("genghis2", "hexapod3"),
+INSTANTIATE_TEST_SUITE_P(Robots, TripodGait, ::testing::Values("genghis2", "hexapod3", "octopod3"),
                          ParamName());
 
 class RoughGround : public ::testing::TestWithParam<std::string> {};
@@ -49,12 +51,18 @@ INSTANTIATE_TEST_SUITE_P(Seeds, RoughGround,
                                            "rough-seed3-genghis2", "rough-seed1-hexapod3",
                                            "rough-seed2-hexapod3", "rough-seed3-hexapod3",
                                            "rough-4cm-seed1-hexapod3", "rough-4cm-seed2-hexapod3",
-                                           "rough-4cm-seed3-hexapod3", "rough-4cm-seed7-hexapod3"),
+                                           "rough-4cm-seed3-hexapod3", "rough-4cm-seed7-hexapod3",
+                                           "rough-seed1-octopod3", "rough-seed2-octopod3",
+                                           "rough-seed3-octopod3"),
                          ParamName());
 
-// hexapod3 climbs a 10 cm step up, its legs skipping the riser, and reaches the goal beyond.
-TEST(Hexapod3, ClimbsATenCentimetreStepSkippingItsRiser) {
-  const RunResult r = RunScenario(LoadShippedScenario("experiments/step-up-10cm-hexapod3"));
+// The 3-joint robots: six legs, and eight. genghis2 is not among them
+// (docs/walking-experiments.md).
+class ThreeJointLegs : public ::testing::TestWithParam<std::string> {};
+
+// It climbs a 10 cm step up, its legs skipping the riser, and reaches the goal beyond.
+TEST_P(ThreeJointLegs, ClimbsATenCentimetreStepSkippingItsRiser) {
+  const RunResult r = RunScenario(LoadShippedScenario("experiments/step-up-10cm-" + GetParam()));
   EXPECT_FALSE(r.metrics.fell);
   EXPECT_TRUE(r.metrics.goal_time.has_value());
   int skips = 0;
@@ -62,29 +70,32 @@ TEST(Hexapod3, ClimbsATenCentimetreStepSkippingItsRiser) {
   EXPECT_GT(skips, 0);
 }
 
-// hexapod3 walks down a 10 cm step and reaches the goal beyond. The slope adaptation shifts the
-// body back as it tips forward over the edge; the strokes follow that shift, or no leg would
-// have anything left to step for and the robot would stop at the edge.
-TEST(Hexapod3, WalksDownATenCentimetreStep) {
-  const RunResult r = RunScenario(LoadShippedScenario("experiments/step-down-10cm-hexapod3"));
+// It walks down a 10 cm step and reaches the goal beyond. The slope adaptation shifts the body
+// back as it tips forward over the edge; the strokes follow that shift, or no leg would have
+// anything left to step for and the robot would stop at the edge.
+TEST_P(ThreeJointLegs, WalksDownATenCentimetreStep) {
+  const RunResult r = RunScenario(LoadShippedScenario("experiments/step-down-10cm-" + GetParam()));
   EXPECT_FALSE(r.metrics.fell);
   EXPECT_TRUE(r.metrics.goal_time.has_value());
 }
 
 // A 7 cm obstacle under the left legs (Figure 7): the left legs skip onto it, and the robot
 // reaches the goal beyond it.
-TEST(Hexapod3, ItsLeftLegsClimbASevenCentimetreObstacleSkipping) {
-  const RunResult r = RunScenario(LoadShippedScenario("experiments/obstacle-7cm-left-hexapod3"));
+TEST_P(ThreeJointLegs, ItsLeftLegsClimbASevenCentimetreObstacleSkipping) {
+  const Scenario scenario = LoadShippedScenario("experiments/obstacle-7cm-left-" + GetParam());
+  const RunResult r = RunScenario(scenario);
   EXPECT_FALSE(r.metrics.fell);
   EXPECT_TRUE(r.metrics.goal_time.has_value());
-  const RobotModel robot =
-      LoadRobotFile(LoadShippedScenario("experiments/obstacle-7cm-left-hexapod3").robot_file);
+  const RobotModel robot = LoadRobotFile(scenario.robot_file);
   int left_skips = 0;
   for (int i = 0; i < robot.leg_count; ++i) {
     if (robot.legs[i].p_BM.y() > 0) left_skips += r.metrics.skips[i];
   }
   EXPECT_GT(left_skips, 0);
 }
+
+INSTANTIATE_TEST_SUITE_P(Robots, ThreeJointLegs, ::testing::Values("hexapod3", "octopod3"),
+                         ParamName());
 
 }  // namespace
 }  // namespace terrapod::sim

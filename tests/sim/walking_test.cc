@@ -64,6 +64,16 @@ TEST(WalksOnFlatGroundHexapod3,
   EXPECT_GT(r.metrics.mean_speed, 0.03);
 }
 
+// Eight legs, Rule 1 as is: the same, by the ground truth, with a wider margin (14.2 cm when
+// written: four feet stand at a time, spread over a longer body), and at least 3 cm/s.
+TEST(WalksOnFlatGroundOctopod3,
+     KeepsRuleOneByTheGroundTruthAndWalksAtLeastThreeCentimetresASecond) {
+  const RunResult r = RunScenario(LoadShippedScenario("walking/flat-octopod3"));
+  ExpectRuleOneAndSupportKept(r, 0.08);
+  RecordProperty("mean_speed_cm_s", std::to_string(r.metrics.mean_speed * 100));
+  EXPECT_GT(r.metrics.mean_speed, 0.03);
+}
+
 // genghis2 with load sensing only: its steps come down at 0.065 m/s between the pauses its load
 // readings need (the paper's 0.05 gave 1.41 cm/s; 2.05 when written; the paper's robot 5).
 TEST(WalksOnFlatGroundGenghis2,
@@ -122,7 +132,7 @@ TEST(FootSwitches, WithFastBalancesGenghis2WalksThreeTimesAsFastWithThemAsWithLo
 }
 
 INSTANTIATE_TEST_SUITE_P(Robots, WalksOnFlatGround,
-                         ::testing::Values("genghis2", "genghis2-contacts", "hexapod3"),
+                         ::testing::Values("genghis2", "genghis2-contacts", "hexapod3", "octopod3"),
                          ParamName());
 
 }  // namespace

@@ -1,0 +1,12 @@
+# Rough random ground, cells up to 2 cm above or below the plane, seed 3, eight legs: reaches the
+# goal without falling.
+name: rough-seed3-octopod3
+robot: octopod3
+seed: 3
+duration: 180
+levels: {posture: true, terrain: true, movement: true}
+terrain:
+  - {type: rough, x: [0.25, 1.5], amplitude: 0.02, cell: 0.08}
+commands:
+  - {t: 0, speed: 1, turn: 0}
+goal: {x: 0.9}

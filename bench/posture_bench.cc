@@ -39,6 +39,7 @@ void BM_PostureTick(benchmark::State& state, const char* name) {
 BENCHMARK_CAPTURE(BM_PostureTick, genghis2, "genghis2");
 BENCHMARK_CAPTURE(BM_PostureTick, hexapod3, "hexapod3");
 BENCHMARK_CAPTURE(BM_PostureTick, quadruped3, "quadruped3");
+BENCHMARK_CAPTURE(BM_PostureTick, octopod3, "octopod3");
 
 void BM_ClosedFormOptimum(benchmark::State& state, const char* name) {
   const RobotModel robot = LoadRobotFile(ResolveRobotPath(name));

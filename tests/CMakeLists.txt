@@ -14,7 +14,7 @@ terrapod_test(model_tests unit model/leg_kinematics_test.cc model/robot_model_te
 terrapod_test(posture_tests unit posture/rigid_transform_test.cc posture/posture_distance_test.cc
   posture/optimal_posture_test.cc posture/balances_test.cc posture/two_joint_balances_test.cc)
 terrapod_test(io_tests unit io/robot_file_test.cc io/scenario_file_test.cc
-  io/gait_diagram_test.cc)
+  io/gait_diagram_test.cc io/sensing_report_test.cc)
 terrapod_test(terrain_tests unit terrain/foothold_search_test.cc terrain/foothold_trial_test.cc)
 terrapod_test(movement_tests unit movement/token_ring_test.cc movement/movement_level_test.cc)
 terrapod_test(drive_tests unit drive/drive_level_test.cc)
@@ -44,6 +44,9 @@ add_test(NAME cli.run_rejects.unwritable-json
 add_test(NAME cli.gait_rejects.missing-log
   COMMAND ${expect} "no-such-log.csv" $<TARGET_FILE:terrapod> gait no-such-log.csv --svg out.svg)
 set_tests_properties(cli.gait_rejects.missing-log PROPERTIES LABELS scenario)
+add_test(NAME cli.sensing_rejects.missing-log
+  COMMAND ${expect} "no-such-log.csv" $<TARGET_FILE:terrapod> sensing no-such-log.csv)
+set_tests_properties(cli.sensing_rejects.missing-log PROPERTIES LABELS scenario)
 add_test(NAME cli.posture_rejects.bad-robot
   COMMAND ${expect} "nosuch" $<TARGET_FILE:terrapod> posture nosuch)
 set_tests_properties(cli.run_rejects.missing-file cli.run_rejects.unwritable-json

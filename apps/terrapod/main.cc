@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   terrapod::cli::AddPostureCommand(app);
   terrapod::cli::AddRunCommand(app);
   terrapod::cli::AddGaitCommand(app);
+  terrapod::cli::AddSensingCommand(app);
   terrapod::cli::AddBenchCommand(app);
   terrapod::cli::AddViewCommand(app);
   terrapod::cli::AddRecordCommand(app);

@@ -12,6 +12,7 @@ void AddRobotCommand(CLI::App& app);
 void AddPostureCommand(CLI::App& app);
 void AddRunCommand(CLI::App& app);
 void AddGaitCommand(CLI::App& app);
+void AddSensingCommand(CLI::App& app);
 void AddBenchCommand(CLI::App& app);
 void AddViewCommand(CLI::App& app);
 void AddRecordCommand(CLI::App& app);

@@ -6,23 +6,13 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
-#include <map>
 #include <sstream>
 
-#include "input_file.h"
+#include "terrapod/io/csv_table.h"
 #include "terrapod/io/input_error.h"
 
 namespace terrapod {
 namespace {
-
-std::vector<std::string> SplitCsv(const std::string& line) {
-  std::vector<std::string> cells;
-  std::stringstream in(line);
-  std::string cell;
-  while (std::getline(in, cell, ',')) cells.push_back(cell);
-  if (!line.empty() && line.back() == ',') cells.emplace_back();
-  return cells;
-}
 
 // the ring from the token columns: token_A_B for consecutive ring neighbours A, B
 std::vector<int> RingFromHeader(const std::vector<std::string>& header, int leg_count) {
@@ -49,41 +39,34 @@ const char* StyleOf(const std::string& phase) {
 }  // namespace
 
 GaitLog ReadGaitLog(const std::string& path) {
-  std::stringstream in(ReadInputFile(path));
-  std::string line;
-  if (!std::getline(in, line)) throw InputError(path, "header", "a CSV header", "an empty file");
-  const std::vector<std::string> header = SplitCsv(line);
-  std::map<std::string, std::size_t> column;
-  for (std::size_t c = 0; c < header.size(); ++c) column[header[c]] = c;
-  if (!column.count("time")) throw InputError(path, "header", "a time column", "none");
+  const CsvTable table = ReadCsvTable(path);
+  const int time = table.RequireColumn("time", "a time column");
   int legs = 0;
-  while (column.count("leg" + std::to_string(legs + 1) + "_phase")) ++legs;
+  while (table.Column("leg" + std::to_string(legs + 1) + "_phase") >= 0) ++legs;
   if (legs < 1) throw InputError(path, "header", "leg1_phase, leg2_phase, ... columns", "none");
+  std::vector<int> phase(legs), contact(legs);
+  for (int i = 0; i < legs; ++i) {
+    const std::string l = "leg" + std::to_string(i + 1) + "_";
+    phase[i] = table.Column(l + "phase");
+    contact[i] = table.Column(l + "contact");  // optional
+  }
 
   GaitLog log;
-  log.ring = RingFromHeader(header, legs);
+  log.ring = RingFromHeader(table.header, legs);
   log.phase.resize(legs);
   log.contact.resize(legs);
-  int row = 1;
-  while (std::getline(in, line)) {
-    ++row;
-    if (line.empty()) continue;
-    const std::vector<std::string> cells = SplitCsv(line);
-    if (cells.size() != header.size()) {
-      throw InputError(path, "row " + std::to_string(row),
-                       std::to_string(header.size()) + " columns", std::to_string(cells.size()));
-    }
+  for (std::size_t r = 0; r < table.rows.size(); ++r) {
+    const std::vector<std::string>& cells = table.rows[r];
     char* end = nullptr;
-    const double t = std::strtod(cells[column["time"]].c_str(), &end);
-    if (end == cells[column["time"]].c_str() || !std::isfinite(t)) {
-      throw InputError(path, "row " + std::to_string(row) + ", time", "a number",
-                       cells[column["time"]]);
+    const double t = std::strtod(cells[time].c_str(), &end);
+    if (end == cells[time].c_str() || !std::isfinite(t)) {
+      throw InputError(path, "row " + std::to_string(table.line[r]) + ", time", "a number",
+                       cells[time]);
     }
     log.time.push_back(t);
     for (int i = 0; i < legs; ++i) {
-      const std::string l = "leg" + std::to_string(i + 1) + "_";
-      log.phase[i].push_back(cells[column[l + "phase"]]);
-      log.contact[i].push_back(column.count(l + "contact") && cells[column[l + "contact"]] == "1");
+      log.phase[i].push_back(cells[phase[i]]);
+      log.contact[i].push_back(contact[i] >= 0 && cells[contact[i]] == "1");
     }
   }
   if (log.time.empty()) throw InputError(path, "rows", "at least one tick", "none");

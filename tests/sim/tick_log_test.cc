@@ -14,6 +14,7 @@
 #include "shipped_scenario.h"
 #include "sim/scenario_runner.h"
 #include "terrapod/io/robot_file.h"
+#include "terrapod/io/sensing_report.h"
 
 namespace terrapod::sim {
 namespace {
@@ -28,7 +29,7 @@ std::vector<std::string> Cells(const std::string& line) {
 
 // Standing across a 15 degree slope: at the end every foot is read as loaded, touches the ground
 // and lies on the slope's surface (its tip's centre a foot radius above it), and slope adaptation
-// has shifted the body uphill while nothing touches the body.
+// has shifted the body uphill while nothing touches the body. The sensing report reads the log.
 TEST(TickLog, SaysWhereTheFeetAreWhatTheLevelReadsAndHowTheBodyIsBiased) {
   const Scenario scenario = LoadShippedScenario("terrain-adaptation/slope15-on-genghis2");
   const std::string path = ::testing::TempDir() + "tick_log_test.csv";
@@ -73,6 +74,14 @@ TEST(TickLog, SaysWhereTheFeetAreWhatTheLevelReadsAndHowTheBodyIsBiased) {
   for (const char* dof : {"x", "y", "z", "yaw", "pitch", "roll"}) {
     EXPECT_EQ(value(std::string("obstacle_bias_") + dof), 0.0) << dof;
   }
+
+  // the sensing report of the same log (terrapod sensing): standing, a foot read as loaded is
+  // on the ground (under 1% of loaded readings otherwise), and most readings are loaded
+  const SensingReport sensing = ReadSensingReport(path);
+  const long loaded = sensing.all.loaded_on + sensing.all.loaded_off;
+  EXPECT_EQ(sensing.all.ticks, rows * robot.leg_count);
+  EXPECT_LT(sensing.all.loaded_off, 0.01 * loaded);
+  EXPECT_GT(loaded, sensing.all.ticks / 2);
 }
 
 }  // namespace

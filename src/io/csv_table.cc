@@ -1,0 +1,55 @@
+#include "terrapod/io/csv_table.h"
+
+#include <algorithm>
+#include <sstream>
+
+#include "input_file.h"
+#include "terrapod/io/input_error.h"
+
+namespace terrapod {
+namespace {
+
+std::vector<std::string> SplitCsv(const std::string& line) {
+  std::vector<std::string> cells;
+  std::stringstream in(line);
+  std::string cell;
+  while (std::getline(in, cell, ',')) cells.push_back(cell);
+  if (!line.empty() && line.back() == ',') cells.emplace_back();
+  return cells;
+}
+
+}  // namespace
+
+int CsvTable::Column(const std::string& name) const {
+  const auto found = std::find(header.begin(), header.end(), name);
+  return found == header.end() ? -1 : static_cast<int>(found - header.begin());
+}
+
+int CsvTable::RequireColumn(const std::string& name, const std::string& expected) const {
+  const int c = Column(name);
+  if (c < 0) throw InputError(path, "header", expected, "no " + name + " column");
+  return c;
+}
+
+CsvTable ReadCsvTable(const std::string& path) {
+  std::stringstream in(ReadInputFile(path));
+  CsvTable table;
+  table.path = path;
+  std::string line;
+  if (!std::getline(in, line)) throw InputError(path, "header", "a CSV header", "an empty file");
+  table.header = SplitCsv(line);
+  for (int number = 2; std::getline(in, line); ++number) {
+    if (line.empty()) continue;
+    std::vector<std::string> cells = SplitCsv(line);
+    if (cells.size() != table.header.size()) {
+      throw InputError(path, "row " + std::to_string(number),
+                       std::to_string(table.header.size()) + " columns",
+                       std::to_string(cells.size()));
+    }
+    table.rows.push_back(std::move(cells));
+    table.line.push_back(number);
+  }
+  return table;
+}
+
+}  // namespace terrapod

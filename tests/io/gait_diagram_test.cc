@@ -2,19 +2,11 @@
 
 #include <gtest/gtest.h>
 
-#include <cstdio>
-#include <fstream>
-
+#include "temp_file.h"
 #include "terrapod/io/input_error.h"
 
 namespace terrapod {
 namespace {
-
-std::string WriteTemp(const std::string& name, const std::string& text) {
-  const std::string path = ::testing::TempDir() + name;
-  std::ofstream(path) << text;
-  return path;
-}
 
 // two legs, ring 2-1, leg 1 steps between 0.1 and 0.3 s
 constexpr const char* kLog =

@@ -2,18 +2,11 @@
 
 #include <gtest/gtest.h>
 
-#include <fstream>
-
+#include "temp_file.h"
 #include "terrapod/io/input_error.h"
 
 namespace terrapod {
 namespace {
-
-std::string WriteTemp(const std::string& name, const std::string& text) {
-  const std::string path = ::testing::TempDir() + name;
-  std::ofstream(path) << text;
-  return path;
-}
 
 // two legs, five ticks: leg 1 read loaded twice (once with the foot in the air), unloaded once
 // with the foot down, unknown twice; leg 2 loaded throughout, its foot down, held supporting

@@ -128,7 +128,7 @@ TEST_P(TurningRadius, PathRadiusMatchesEquationNine) {
 
 INSTANTIATE_TEST_SUITE_P(Robots, TurningRadius,
                          ::testing::Values("hexapod3", "genghis2-contacts",
-                                           "wide-genghis2-contacts"),
+                                           "wide-genghis2-contacts", "octopod3"),
                          ParamName());
 
 }  // namespace

@@ -71,8 +71,9 @@ SensingReport ReadSensingReport(const std::string& path) {
       const std::string& contact = table.rows[r][columns[i].contact];
       const std::string where =
           "row " + std::to_string(table.line[r]) + ", leg" + std::to_string(i + 1) + "_";
-      if (contact != "0" && contact != "1")
+      if (contact != "0" && contact != "1") {
         throw InputError(path, where + "contact", "0 or 1", contact);
+      }
       const bool on = contact == "1";
       SensingCounts& c = report.legs[i];
       ++c.ticks;

@@ -5,27 +5,17 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <fstream>
-#include <map>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include "shipped_scenario.h"
 #include "sim/scenario_runner.h"
+#include "terrapod/io/csv_table.h"
 #include "terrapod/io/robot_file.h"
 #include "terrapod/io/sensing_report.h"
 
 namespace terrapod::sim {
 namespace {
-
-std::vector<std::string> Cells(const std::string& line) {
-  std::vector<std::string> cells;
-  std::stringstream in(line);
-  for (std::string cell; std::getline(in, cell, ',');) cells.push_back(cell);
-  if (!line.empty() && line.back() == ',') cells.emplace_back();
-  return cells;
-}
 
 // Standing across a 15 degree slope: at the end every foot is read as loaded, touches the ground
 // and lies on the slope's surface (its tip's centre a foot radius above it), and slope adaptation
@@ -38,35 +28,25 @@ TEST(TickLog, SaysWhereTheFeetAreWhatTheLevelReadsAndHowTheBodyIsBiased) {
     TickLog log(path, robot);
     RunScenario(scenario, [&](const TickView& tick) { log.Write(tick); });
   }
-  std::ifstream in(path);
-  std::string line;
-  ASSERT_TRUE(std::getline(in, line));
-  const std::vector<std::string> header = Cells(line);
-  std::map<std::string, std::size_t> column;
-  for (std::size_t c = 0; c < header.size(); ++c) column[header[c]] = c;
+  const CsvTable table = ReadCsvTable(path);  // every row as many cells as the header
   for (const char* name : {"leg1_support", "leg6_foot_x", "leg6_foot_z", "slope_bias_x",
                            "obstacle_bias_z", "extreme_bias_roll", "token_1_3"}) {
-    EXPECT_TRUE(column.count(name)) << name;
+    EXPECT_GE(table.Column(name), 0) << name;
   }
-  EXPECT_EQ(header.back(), "token_2_1");  // the tokens stay last
-
-  std::vector<std::string> last;
-  int rows = 0;
-  while (std::getline(in, line)) {
-    last = Cells(line);
-    ASSERT_EQ(last.size(), header.size()) << "row " << rows + 1;
-    ++rows;
-  }
-  EXPECT_EQ(rows, static_cast<int>(std::lround(scenario.duration / 0.01)));
-  auto value = [&](const std::string& name) { return std::stod(last.at(column.at(name))); };
+  EXPECT_EQ(table.header.back(), "token_2_1");  // the tokens stay last
+  const int rows = static_cast<int>(table.rows.size());
+  ASSERT_EQ(rows, static_cast<int>(std::lround(scenario.duration / 0.01)));
+  const std::vector<std::string>& last = table.rows.back();
+  auto cell = [&](const std::string& name) { return last.at(table.RequireColumn(name, name)); };
+  auto value = [&](const std::string& name) { return std::stod(cell(name)); };
 
   const double slope_start = -1.0, angle = 15.0 * M_PI / 180.0;
   for (int i = 1; i <= robot.leg_count; ++i) {
     const LegModel& leg = robot.legs[i - 1];
     const double foot_radius = leg.links[leg.joint_count - 1].radius;
     const std::string l = "leg" + std::to_string(i) + "_";
-    EXPECT_EQ(last.at(column.at(l + "support")), "loaded") << l;
-    EXPECT_EQ(last.at(column.at(l + "contact")), "1") << l;
+    EXPECT_EQ(cell(l + "support"), "loaded") << l;
+    EXPECT_EQ(cell(l + "contact"), "1") << l;
     const double surface = (value(l + "foot_x") - slope_start) * std::tan(angle);
     EXPECT_NEAR(value(l + "foot_z"), surface + foot_radius / std::cos(angle), 0.01) << l;
   }

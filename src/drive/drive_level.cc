@@ -116,7 +116,8 @@ DriveCommand DriveLevel::Step(const SensorFrame& frame, const DriveCommand& exte
   // where it goes)
   double drop_side = 0.0;
   const bool walking_ahead = config_.drop_sensing && course.speed > 0.0 && !answering_cliff &&
-                             state.mode != DriveMode::kBackOff;
+                             state.mode != DriveMode::kBackOff &&
+                             state.mode != DriveMode::kBackOffTurn;
   const bool drop = walking_ahead && DropAhead(frame, feet, terrain, drop_side) > cliff_drop_;
   state.drop_time = drop ? state.drop_time + dt : 0.0;
   const bool drop_seen = state.drop_time >= config_.drop_confirm;
@@ -153,6 +154,17 @@ DriveCommand DriveLevel::Step(const SensorFrame& frame, const DriveCommand& exte
     case DriveMode::kBackOff:
       if (state.mode_time < config_.back_off_time) return {-direction * std::abs(course.speed), 0};
       state.speed_scale = 1.0;
+      state.turned = 0.0;
+      state.turn_sign = state.avoid_sign != 0.0 ? state.avoid_sign : -1.0;
+      enter(DriveMode::kBackOffTurn);
+      [[fallthrough]];
+    case DriveMode::kBackOffTurn:
+      // backing as it turns, as at a cliff: turning on the spot would swing the front feet on
+      // one side into the wall
+      state.turned += body_turn * state.turn_sign;
+      if (state.turned < config_.back_off_turn && state.mode_time < config_.cliff_turn_timeout) {
+        return {-direction * std::abs(course.speed), state.turn_sign};
+      }
       enter(DriveMode::kCruise);
       break;
     default:
@@ -161,7 +173,10 @@ DriveCommand DriveLevel::Step(const SensorFrame& frame, const DriveCommand& exte
 
   // whiskers: both is an obstacle straight ahead, one is an obstacle on that side
   if (left && right) {
-    if (state.mode != DriveMode::kBlocked) enter(DriveMode::kBlocked);
+    if (state.mode != DriveMode::kBlocked) {
+      enter(DriveMode::kBlocked);
+      state.avoid_left = 0.0;  // the back-off's turn takes over from a single whisker's
+    }
     state.speed_scale = std::max(0.0, state.speed_scale - config_.blocked_slowdown * dt);
     if (state.mode_time >= config_.blocked_patience) {
       ++state.back_offs;
@@ -195,6 +210,8 @@ const char* ToString(DriveMode mode) {
       return "blocked";
     case DriveMode::kBackOff:
       return "back-off";
+    case DriveMode::kBackOffTurn:
+      return "back-off-turn";
     case DriveMode::kCliffBack:
       return "cliff-back";
     case DriveMode::kCliffTurn:

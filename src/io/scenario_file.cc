@@ -89,6 +89,7 @@ constexpr Range kExtremeDescent{.lo = 0, .hi = 0.2};
 constexpr Range kCollisionLag{.lo = 0.002, .hi = 0.05};
 constexpr Range kTrialDepth{.lo = 0.01, .hi = 1};  // 1 m: no foothold is ever on trial
 constexpr Range kCliffDrop{.lo = 0.01, .hi = 2};
+constexpr Range kBackOffTurn{.lo = 0, .hi = 3.15};
 constexpr int kMaxSearchPositions = 64;
 constexpr Range kStepLift{.lo = 0, .hi = 0.3, .open_lo = true};
 constexpr Range kPeriod{.lo = 0.05, .hi = 60};
@@ -418,12 +419,14 @@ TerrainConfig ReadTerrainLevel(const YamlReader& map) {
   return config;
 }
 
-// the driving module's drop sensing: on or off, and its threshold (else the robot's)
+// the driving module's drop sensing (on or off, and its threshold, else the robot's) and the
+// turn after backing off a wall
 DriveConfig ReadDriveLevel(const YamlReader& map) {
-  map.ExpectKeys({"drop_sensing", "cliff_drop"});
+  map.ExpectKeys({"drop_sensing", "cliff_drop", "back_off_turn"});
   DriveConfig config;
   config.drop_sensing = map.BoolOr("drop_sensing", config.drop_sensing);
   if (map["cliff_drop"].present()) config.cliff_drop = Checked(map["cliff_drop"], kCliffDrop, "m");
+  config.back_off_turn = Checked(map, "back_off_turn", kBackOffTurn, "rad", config.back_off_turn);
   return config;
 }
 

@@ -65,9 +65,43 @@ TEST_F(DriveLevelTest, BothWhiskersSlowTheRobotThenMakeItWalkBackForAWhile) {
   EXPECT_LT(c.speed, 0.0);
   EXPECT_EQ(state_.mode, DriveMode::kBackOff);
   frame_.whisker = {false, false};
-  for (t = 0.0; Tick().speed < 0.0 && t < 10.0;) t += kDt;
+  for (t = 0.0; state_.mode == DriveMode::kBackOff && t < 10.0; t += kDt) {
+    c = Tick();
+    if (state_.mode == DriveMode::kBackOff) {
+      EXPECT_EQ(c.turn, 0.0);  // straight back
+    }
+  }
   EXPECT_NEAR(t, config_.back_off_time, 2 * kDt);
   EXPECT_EQ(state_.back_offs, 1);
+}
+
+// Then it turns away, still backing, until the odometry says it has turned back_off_turn: right
+// when no single whisker had touched, away from the last one that had.
+TEST_F(DriveLevelTest, AfterBackingOffItTurnsAwayUntilTheOdometrySaysSo) {
+  for (const bool right_touched_first : {false, true}) {
+    state_ = DriveState{};
+    if (right_touched_first) {
+      frame_.whisker = {false, true};
+      Tick();
+    }
+    frame_.whisker = {true, true};
+    for (int k = 0; k < 1000 && state_.mode != DriveMode::kBackOff; ++k) Tick();
+    frame_.whisker = {false, false};
+    for (int k = 0; k < 1000 && state_.mode == DriveMode::kBackOff; ++k) Tick();
+    ASSERT_EQ(state_.mode, DriveMode::kBackOffTurn);
+    const double away = right_touched_first ? 1.0 : -1.0;  // left away from the right
+    int ticks = 0;
+    DriveCommand c;
+    for (; state_.mode == DriveMode::kBackOffTurn && ticks < 5000; ++ticks) {
+      c = Tick(away * 0.001);  // the body turns 1 mrad a tick the way it is told
+      if (state_.mode != DriveMode::kBackOffTurn) break;
+      EXPECT_LT(c.speed, 0.0);
+      EXPECT_EQ(c.turn, away);
+    }
+    EXPECT_NEAR(ticks, config_.back_off_turn / 0.001, 2);
+    EXPECT_EQ(state_.mode, DriveMode::kCruise);
+    EXPECT_EQ(c.speed, 1.0);
+  }
 }
 
 TEST_F(DriveLevelTest, RepeatedFootholdFailuresOfAFrontLegMeanACliff) {

@@ -309,17 +309,22 @@ TEST(ScenarioFileRejects, TerrainLevelAndMovementNumbersOutOfRange) {
 }
 
 TEST(ScenarioFile, TheDriveLevelsDropSensingIsRead) {
-  const Scenario s = Parse(kMinimal + "drive_level: {drop_sensing: false, cliff_drop: 0.2}\n");
+  const Scenario s =
+      Parse(kMinimal + "drive_level: {drop_sensing: false, cliff_drop: 0.2, back_off_turn: 0}\n");
   EXPECT_FALSE(s.drive_level.drop_sensing);
   EXPECT_EQ(s.drive_level.cliff_drop, 0.2);
+  EXPECT_EQ(s.drive_level.back_off_turn, 0.0);
   const Scenario plain = Parse(kMinimal);
   EXPECT_TRUE(plain.drive_level.drop_sensing);
   EXPECT_EQ(plain.drive_level.cliff_drop, 0.0);  // from the robot
+  EXPECT_EQ(plain.drive_level.back_off_turn, DriveConfig{}.back_off_turn);
   for (const auto& [yaml, field] : std::vector<std::pair<std::string, std::string>>{
            {"drive_level: {cliff_drop: 0}", "drive_level.cliff_drop"},
            {"drive_level: {cliff_drop: 3}", "drive_level.cliff_drop"},
            {"drive_level: {cliff_drop: .nan}", "drive_level.cliff_drop"},
            {"drive_level: {drop_sensing: maybe}", "drive_level.drop_sensing"},
+           {"drive_level: {back_off_turn: -0.1}", "drive_level.back_off_turn"},
+           {"drive_level: {back_off_turn: 4}", "drive_level.back_off_turn"},
            {"drive_level: {whiskers: false}", "drive_level.whiskers"}}) {
     EXPECT_TRUE(RejectsAt(kMinimal + yaml + "\n", 3, field)) << yaml;
   }

@@ -161,6 +161,34 @@ TEST(Driving, AtAWallTheWhiskersMakeGenghis2BackOffAndTurnAway) {
   EXPECT_GT(std::abs(m.yaw_change), 30.0 * M_PI / 180);
 }
 
+// A wall ahead, for every robot with whiskers and at three placements: the whiskers turn it
+// away (a single whisker's avoid turn, or both whiskers' back-off, which ends turning away by
+// back_off_turn), by more than 30 degrees in 60 s; its centre stays 15 cm short of the wall,
+// and it does not fall. The 3-joint robots' whiskers reach past their front feet, or the feet
+// meet the wall first and skip up its face (docs/walking-experiments.md).
+class WallAhead : public ::testing::TestWithParam<std::tuple<std::string, double>> {};
+
+TEST_P(WallAhead, TheWhiskersTurnTheRobotAway) {
+  const auto& [robot, wall] = GetParam();
+  Scenario scenario = LoadShippedScenario("driving/wall-" + robot);
+  scenario.terrain.at(0).x = wall;
+  const DrivingRun run = RunDriving(scenario);
+  RecordProperty("front_most_cm", std::to_string(run.front_most * 100));
+  EXPECT_FALSE(run.result.metrics.fell);
+  EXPECT_GE(run.last.avoid_turns + run.last.back_offs, 1);
+  EXPECT_LT(run.front_most, wall - 0.15);
+  EXPECT_GT(std::abs(run.result.metrics.yaw_change), 30.0 * M_PI / 180);
+}
+
+INSTANTIATE_TEST_SUITE_P(RobotsAndPlacements, WallAhead,
+                         ::testing::Combine(::testing::Values("genghis2", "hexapod3", "octopod3"),
+                                            ::testing::Values(0.30, 0.40, 0.60)),
+                         [](const ::testing::TestParamInfo<WallAhead::ParamType>& info) {
+                           const int cm =
+                               static_cast<int>(std::lround(std::get<1>(info.param) * 100));
+                           return std::get<0>(info.param) + "_wall_" + std::to_string(cm) + "cm";
+                         });
+
 // A cliff ahead, the driving module on, and the paper's cue alone (drop sensing off):
 // hexapod3's front feet find no ground past the edge, or a foothold well below the one they
 // left that fails its trial (the leg, pressed down while its neighbours step, reaches its

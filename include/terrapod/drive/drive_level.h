@@ -11,7 +11,10 @@
 //   avoid     one whisker touched: the stroke on the other side is shortened for a while, so
 //             the robot turns away from the contact
 //   blocked   both whiskers touch: the speed falls progressively; if it lasts, back off
-//   back off  walk backwards for a while, then cruise again
+//   back off  walk backwards for a while, then (beyond the paper) turn away, still backing,
+//             by back_off_turn as the odometry counts it, toward the side away from the last
+//             single whisker contact (right if there was none), then cruise again. Straight
+//             back and straight on, a robot facing a wall square meets it again where it was.
 //   cliff     a leading leg's foothold failed repeatedly (its search found no ground, or the
 //             ground it found gave way): a cliff or ground that does not bear weight; or, on a
 //             robot with down-looking range sensors (beyond the paper), one of them sees the
@@ -37,6 +40,7 @@ struct DriveConfig {
   double blocked_slowdown = 0.5;      // 1/s: the speed falls this fast while both whiskers touch
   double blocked_patience = 1.5;      // s of both whiskers before backing off
   double back_off_time = 3.0;         // s walking backwards
+  double back_off_turn = 0.8;         // rad turned away after it (0: straight on, the paper's)
   int cliff_failures = 2;             // failed footholds of leading legs that mean a cliff ...
   double cliff_window = 60.0;         // s: ... within this long of each other
   double cliff_back_distance = 0.10;  // m walked back from a cliff before turning ...
@@ -60,7 +64,7 @@ struct DriveConfig {
 // foot straight down until the leg cannot follow.
 double DeepestReach(const RobotModel& robot);
 
-enum class DriveMode { kCruise, kAvoid, kBlocked, kBackOff, kCliffBack, kCliffTurn };
+enum class DriveMode { kCruise, kAvoid, kBlocked, kBackOff, kBackOffTurn, kCliffBack, kCliffTurn };
 const char* ToString(DriveMode mode);
 
 struct DriveState {
@@ -69,9 +73,9 @@ struct DriveState {
   double avoid_left = 0.0;                    // s the avoiding turn still lasts
   double avoid_sign = 0.0;                    // +1 turns left (contact on the right), -1 right
   double speed_scale = 1.0;                   // falls while both whiskers touch
-  double turned = 0.0;                        // rad turned since the cliff turn began (odometry)
+  double turned = 0.0;                        // rad turned since a turn began (odometry)
   double backed = 0.0;                        // m walked back since the cliff (odometry)
-  double turn_sign = 1.0;                     // direction of the cliff turn
+  double turn_sign = 1.0;                     // direction of the cliff or back-off turn
   std::array<int, kMaxLegs> failures_seen{};  // each leg's foothold failures, last tick
   int pending_failures = 0;                   // leading-leg failures not yet reacted to ...
   double since_failure = 0.0;                 // ... and the time since the last of them, s

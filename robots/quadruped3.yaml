@@ -24,7 +24,9 @@ sensors:
   inclinometer: pitch_roll
   body_contacts: true
   whiskers: true
-  whisker_length: 0.08
+  # long enough to reach past the front feet at the front of their stroke, so a wall touches
+  # the whiskers before the feet (as on hexapod3 and octopod3)
+  whisker_length: 0.16
   range_sensors: 4
   range_max: 0.8
 

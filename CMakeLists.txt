@@ -24,6 +24,7 @@ find_package(glfw3 3.3 REQUIRED)
 add_library(terrapod_model
   src/model/leg_kinematics.cc
   src/model/range_sensors.cc
+  src/model/reach.cc
   src/model/robot_model.cc)
 target_include_directories(terrapod_model PUBLIC include)
 target_link_libraries(terrapod_model PUBLIC Eigen3::Eigen)

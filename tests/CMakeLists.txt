@@ -10,7 +10,8 @@ function(terrapod_test name label)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${label})
 endfunction()
 
-terrapod_test(model_tests unit model/leg_kinematics_test.cc model/robot_model_test.cc)
+terrapod_test(model_tests unit model/leg_kinematics_test.cc model/robot_model_test.cc
+  model/reach_test.cc)
 terrapod_test(posture_tests unit posture/rigid_transform_test.cc posture/posture_distance_test.cc
   posture/optimal_posture_test.cc posture/balances_test.cc posture/two_joint_balances_test.cc)
 terrapod_test(io_tests unit io/robot_file_test.cc io/scenario_file_test.cc

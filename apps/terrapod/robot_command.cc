@@ -1,9 +1,12 @@
 // `terrapod robot ROBOT`: load and check a robot file, and show what the controller sees.
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <string>
 
 #include "subcommands.h"
 #include "terrapod/io/robot_file.h"
+#include "terrapod/model/reach.h"
 #include "terrapod/posture/balances.h"
 
 namespace terrapod::cli {
@@ -31,6 +34,27 @@ void AddRobotCommand(CLI::App& app) {
                   leg.name.c_str(), leg.joint_count, leg.p_BM.x(), leg.p_BM.y(), leg.p_BM.z(),
                   leg.p_BF_reference.x(), leg.p_BF_reference.y(), leg.p_BF_reference.z());
     }
+    // what the geometry allows, before any controller: how low the feet go, and how far ahead
+    // of the body a front foot gets at the height of a step
+    double clearance = 1e9;  // of the belly, the body level at its reference height
+    for (int i = 0; i < robot.leg_count; ++i) {
+      clearance = std::min(clearance, -robot.legs[i].p_BF_reference.z());
+    }
+    clearance -= robot.body.size.z() / 2;
+    std::printf(
+        "reach: belly %.1f cm above the ground at the reference posture; feet at most "
+        "%.1f cm below the belly\n",
+        100 * clearance, 100 * (DeepestReach(robot) - robot.body.size.z() / 2));
+    std::printf("front feet past the front face, at a height above the ground of");
+    for (const double height : {0.0, 0.05, 0.10, 0.15}) {
+      const double past = FrontReachPastBody(robot, height);
+      if (std::isnan(past)) {
+        std::printf("  %.0f cm: -", 100 * height);
+      } else {
+        std::printf("  %.0f cm: %.1f cm", 100 * height, 100 * past);
+      }
+    }
+    std::printf("\n");
   });
 }
 

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "terrapod/model/leg_kinematics.h"
+#include "terrapod/model/reach.h"
 
 namespace terrapod {
 
@@ -14,26 +14,6 @@ namespace {
 // it turned away from all three). A cliff reads far deeper.
 constexpr double kDropFactor = 1.5;
 }  // namespace
-
-double DeepestReach(const RobotModel& robot) {
-  constexpr double kProbe = 0.002;  // m, the step of the probe down
-  constexpr double kDeepest = 1.0;  // m: no leg reaches farther
-  double least = kDeepest;
-  for (int i = 0; i < robot.leg_count; ++i) {
-    const LegModel& leg = robot.legs[i];
-    double depth = 0.0;
-    while (depth + kProbe < kDeepest) {
-      Vec3 target = leg.p_BF_reference;
-      target.z() -= depth + kProbe;
-      const IkResult ik = leg.joint_count == 3 ? InverseKinematics(leg, target)
-                                               : InverseKinematicsXZ(leg, target, leg.q_reference);
-      if (ik.status != IkStatus::kOk) break;
-      depth += kProbe;
-    }
-    least = std::min(least, leg.p_BM.z() - leg.p_BF_reference.z() + depth);
-  }
-  return least;
-}
 
 DriveLevel::DriveLevel(const RobotModel& robot, const DriveConfig& config)
     : robot_(robot),

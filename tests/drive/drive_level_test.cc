@@ -8,6 +8,7 @@
 
 #include "terrapod/io/robot_file.h"
 #include "terrapod/model/range_sensors.h"
+#include "terrapod/model/reach.h"
 
 namespace terrapod {
 namespace {

@@ -60,10 +60,6 @@ struct DriveConfig {
   double drop_confirm = 0.1;
 };
 
-// How far below its mount each leg can put its foot, the least of them (m): from the reference
-// foot straight down until the leg cannot follow.
-double DeepestReach(const RobotModel& robot);
-
 enum class DriveMode { kCruise, kAvoid, kBlocked, kBackOff, kBackOffTurn, kCliffBack, kCliffTurn };
 const char* ToString(DriveMode mode);
 

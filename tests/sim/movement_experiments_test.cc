@@ -147,6 +147,14 @@ DrivingRun RunDriving(const Scenario& scenario) {
 
 DrivingRun RunDriving(const std::string& name) { return RunDriving(LoadShippedScenario(name)); }
 
+// A robot-and-placement case's name: ("genghis2", 0.40) with "wall" is genghis2_wall_40cm.
+auto PlacementName(const std::string& what) {
+  return [what](const ::testing::TestParamInfo<std::tuple<std::string, double>>& info) {
+    const int cm = static_cast<int>(std::lround(std::get<1>(info.param) * 100));
+    return std::get<0>(info.param) + "_" + what + "_" + std::to_string(cm) + "cm";
+  };
+}
+
 // A wall ahead, the driving module on: both whiskers touch, the robot slows and backs off; a
 // single whisker turns it away (the stroke on the other side shortened). It does not climb
 // the wall (its centre stays 15 cm short of it, 0.20 m being half its length), does not fall,
@@ -184,11 +192,7 @@ TEST_P(WallAhead, TheWhiskersTurnTheRobotAway) {
 INSTANTIATE_TEST_SUITE_P(RobotsAndPlacements, WallAhead,
                          ::testing::Combine(::testing::Values("genghis2", "hexapod3", "octopod3"),
                                             ::testing::Values(0.30, 0.40, 0.60)),
-                         [](const ::testing::TestParamInfo<WallAhead::ParamType>& info) {
-                           const int cm =
-                               static_cast<int>(std::lround(std::get<1>(info.param) * 100));
-                           return std::get<0>(info.param) + "_wall_" + std::to_string(cm) + "cm";
-                         });
+                         PlacementName("wall"));
 
 // A cliff ahead, the driving module on, and the paper's cue alone (drop sensing off):
 // hexapod3's front feet find no ground past the edge, or a foothold well below the one they
@@ -229,11 +233,7 @@ TEST_P(CliffAhead, TheRangeSensorsSeeItTheRobotTurnsAwayAndNeverFalls) {
 INSTANTIATE_TEST_SUITE_P(RobotsAndEdges, CliffAhead,
                          ::testing::Combine(::testing::Values("genghis2", "hexapod3", "octopod3"),
                                             ::testing::Values(0.30, 0.35, 0.45)),
-                         [](const ::testing::TestParamInfo<CliffAhead::ParamType>& info) {
-                           const int cm =
-                               static_cast<int>(std::lround(std::get<1>(info.param) * 100));
-                           return std::get<0>(info.param) + "_edge_" + std::to_string(cm) + "cm";
-                         });
+                         PlacementName("edge"));
 
 // The other side of drop sensing: ground that descends ahead but can be walked down is no
 // cliff. genghis2, the drive level on, walks down a 20 degree slope and 5 cm stairs of the

@@ -62,7 +62,9 @@ TEST_P(TerrainAdaptation, ReleasedOnUnevenGroundSettlesOnAllFeet) {
 // One leg on a 13 cm step, the others on flat ground: all feet in contact, body stable.
 // Known hole (eighth session, docs/walking-experiments.md): for genghis2 this passes only
 // because the release throws the robot off the step (its raised 2-joint leg's shin starts
-// inside the box's edge); released cleanly, genghis2 does not settle on 8 cm or more.
+// inside the box's edge); released cleanly, genghis2 does not settle on 8 cm or more. And with
+// the box 2.5 cm beside its body, no posture of genghis2 has that foot on the box top and the
+// others on the floor (ninth session): the shin would cross the box's edge.
 TEST_P(TerrainAdaptation, OneLegOnAThirteenCentimetreStepSettlesOnAllFeet) {
   ExpectSettledOnAllFeet(RunExperiment("step-under-leg-" + GetParam()), 15.0);
 }

@@ -71,6 +71,15 @@ DriveCommand DriveLevel::Step(const SensorFrame& frame, const DriveCommand& exte
     state.mode_time = 0.0;
   };
   state.mode_time += dt;
+  // A turn away while still backing, at a cliff or off a wall, until the odometry has counted
+  // `angle`: a turn on the spot would swing the leading feet on one side forward, toward the
+  // edge or into the wall. False once it is done (or given up: a leg stuck, the odometry lost).
+  DriveCommand turning{-direction * std::abs(course.speed), 0.0};
+  const auto turn_backing = [&](double angle) {
+    state.turned += body_turn * state.turn_sign;
+    turning.turn = state.turn_sign;
+    return state.turned < angle && state.mode_time < config_.cliff_turn_timeout;
+  };
 
   // new foothold failures of the leading legs; the side of the last one sets the turn
   double failing_side = 0.0;
@@ -123,12 +132,7 @@ DriveCommand DriveLevel::Step(const SensorFrame& frame, const DriveCommand& exte
       enter(DriveMode::kCliffTurn);
       [[fallthrough]];
     case DriveMode::kCliffTurn:
-      // backing as it turns: a turn on the spot would swing the leading feet on one side
-      // forward, toward the edge they found no ground beyond
-      state.turned += body_turn * state.turn_sign;
-      if (state.turned < config_.cliff_turn && state.mode_time < config_.cliff_turn_timeout) {
-        return {-direction * std::abs(course.speed), state.turn_sign};
-      }
+      if (turn_backing(config_.cliff_turn)) return turning;
       enter(DriveMode::kCruise);
       break;
     case DriveMode::kBackOff:
@@ -139,12 +143,7 @@ DriveCommand DriveLevel::Step(const SensorFrame& frame, const DriveCommand& exte
       enter(DriveMode::kBackOffTurn);
       [[fallthrough]];
     case DriveMode::kBackOffTurn:
-      // backing as it turns, as at a cliff: turning on the spot would swing the front feet on
-      // one side into the wall
-      state.turned += body_turn * state.turn_sign;
-      if (state.turned < config_.back_off_turn && state.mode_time < config_.cliff_turn_timeout) {
-        return {-direction * std::abs(course.speed), state.turn_sign};
-      }
+      if (turn_backing(config_.back_off_turn)) return turning;
       enter(DriveMode::kCruise);
       break;
     default:

@@ -46,15 +46,16 @@ struct DriveConfig {
   double cliff_back_distance = 0.10;  // m walked back from a cliff before turning ...
   double cliff_back_time = 30.0;      // s: ... or this long, if the odometry says less
   double cliff_turn = 1.5708;         // rad turned after walking back
-  double cliff_turn_timeout = 40.0;   // s: give up turning (a leg stuck, the odometry lost)
+  double cliff_turn_timeout = 40.0;   // s: give up a turn, at a cliff or off a wall (a leg
+                                      // stuck, the odometry lost)
   // A drop seen ahead (unless drop_sensing is off): ground more than cliff_drop (m) below the
   // lowest supporting foot where a down-looking range sensor looks (nothing within its reach
   // counts as a drop), for drop_confirm (s) in a row while walking forward, is a cliff; the
   // turn is away from that sensor's side. cliff_drop 0: from the robot, half again
-  // as deep as its feet reach below their mounts (DeepestReach; ground seen that deep ahead is
-  // not walked down, a slope or stairs read less). Foothold searches find a cliff only once a
-  // foot is over it, where a 2-joint leg's shin can rest on the edge and read as support; the
-  // sensors see it a body height ahead of the front face.
+  // as deep as its feet reach below their mounts (DeepestReach, model/reach.h; ground seen that
+  // deep ahead is not walked down, a slope or stairs read less). Foothold searches find a cliff
+  // only once a foot is over it, where a 2-joint leg's shin can rest on the edge and read as
+  // support; the sensors see it a body height ahead of the front face.
   bool drop_sensing = true;
   double cliff_drop = 0.0;
   double drop_confirm = 0.1;

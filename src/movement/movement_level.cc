@@ -156,10 +156,12 @@ void MovementLevel::Step(const DriveCommand& command, const Posture& feet, Movem
   }
   std::array<bool, kMaxLegs> on_ground{};
   // on the ground: supporting, and read as loaded (not merely not known to be off the ground,
-  // as every leg is before the robot has landed)
+  // as every leg is before the robot has landed), or with the latch, last read as loaded
   for (int i = 0; i < n; ++i) {
-    on_ground[i] = terrain.legs[i].mode == LegTerrainMode::kSupport &&
-                   terrain.legs[i].support == Support::kLoaded;
+    const LegTerrainState& leg = terrain.legs[i];
+    const bool last_read_loaded = leg.support == Support::kUnknown && leg.loaded_readings > 0;
+    on_ground[i] = leg.mode == LegTerrainMode::kSupport &&
+                   (leg.support == Support::kLoaded || (config_.latch_support && last_read_loaded));
   }
   // Four legs: the stricter rule. One leg at a time, and only once the
   // body has been shifted over the triangle of the other feet (a bias on the x and y balances,

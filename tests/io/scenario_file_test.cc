@@ -262,7 +262,8 @@ TEST(ScenarioFile, TheTerrainLevelAndMovementNumbersAreRead) {
                            "search_step: 0.03, search_positions: 4, extreme_descent: 0, "
                            "collision_lag: 0.01, paused_step_descent_speed: 0.06, "
                            "trial_depth: 0.08}\n"
-                           "movement: {stroke: 0.08, step_height: 0.04, step_speed: 0.5}\n");
+                           "movement: {stroke: 0.08, step_height: 0.04, step_speed: 0.5, "
+                           "latch_support: false}\n");
   EXPECT_EQ(s.terrain_level.support_fraction, 0.4);
   EXPECT_EQ(s.terrain_level.descent_speed, 0.1);
   EXPECT_EQ(s.terrain_level.search_step, 0.03);
@@ -275,11 +276,13 @@ TEST(ScenarioFile, TheTerrainLevelAndMovementNumbersAreRead) {
   EXPECT_EQ(s.movement.stroke, 0.08);
   EXPECT_EQ(s.movement.step_height, 0.04);
   EXPECT_EQ(s.movement.step_speed, 0.5);
+  EXPECT_FALSE(s.movement.latch_support);
   EXPECT_EQ(s.movement.step_order.length, 0);
   EXPECT_FALSE(s.movement.start_token_holders.has_value());
   const Scenario plain = Parse(kMinimal);
   EXPECT_EQ(plain.terrain_level.descent_speed, TerrainConfig().descent_speed);
   EXPECT_EQ(plain.movement.stroke, MovementConfig().stroke);
+  EXPECT_TRUE(plain.movement.latch_support);
 }
 
 TEST(ScenarioFileRejects, TerrainLevelAndMovementNumbersOutOfRange) {
@@ -302,6 +305,7 @@ TEST(ScenarioFileRejects, TerrainLevelAndMovementNumbersOutOfRange) {
       {"movement: {step_height: 0}", "movement.step_height"},
       {"movement: {step_speed: .inf}", "movement.step_speed"},
       {"movement: {step_speed: fast}", "movement.step_speed"},
+      {"movement: {latch_support: 1}", "movement.latch_support"},
   };
   for (const auto& [yaml, field] : cases) {
     EXPECT_TRUE(RejectsAt(kMinimal + yaml + "\n", 3, field)) << yaml;

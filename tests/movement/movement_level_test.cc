@@ -145,6 +145,31 @@ TEST(MovementLevel, NoStepBeginsWhileALegSearchesForAFoothold) {
   EXPECT_EQ(walk.neighbours_up_together, 0);
 }
 
+// On Genghis II a supporting leg's load cannot be read while the balances move its joints. With
+// the latch, a leg last read as loaded still counts as on the ground, and its neighbours step;
+// without it (the paper's robot) they wait for a fresh reading. A leg last read as unloaded, or
+// one never read at all, holds its neighbours either way.
+TEST(MovementLevel, ASupportingLegLastReadAsLoadedLetsItsNeighboursStepOnlyWithTheLatch) {
+  const RobotModel robot = testing::ShippedRobot("hexapod3");  // ring 1-3-5-6-4-2
+  for (const bool latch : {true, false}) {
+    for (const int leg3_loaded_readings : {2, 0}) {
+      MovementConfig config;
+      config.latch_support = latch;
+      AbstractWalk walk(robot, config);
+      // leg 3 (between 1 and 5) unknown now; leg 6 (between 5 and 4) never read
+      walk.terrain.legs[2].support = Support::kUnknown;
+      walk.terrain.legs[2].loaded_readings = leg3_loaded_readings;
+      walk.terrain.legs[5].support = Support::kUnknown;
+      walk.terrain.legs[5].loaded_readings = 0;
+      walk.Tick();  // the tripod start: legs 1, 4 and 5 hold both their tokens
+      // 4 and 5 wait for leg 6; leg 1 steps if leg 3 counts as on the ground
+      const bool leg1_may_step = latch && leg3_loaded_readings > 0;
+      EXPECT_EQ(walk.starts, leg1_may_step ? std::vector<int>{0} : std::vector<int>{})
+          << "latch " << latch << ", leg 3's loaded readings " << leg3_loaded_readings;
+    }
+  }
+}
+
 // Each token is held by the one of its two legs that stepped less recently: what Rule 2 reads.
 // Imposed steps keep it so, whoever held the tokens, and Rule 2 resumes from there.
 TEST(MovementLevel, AfterImposedStepsTheTokensStillSayWhichNeighbourSteppedLast) {

@@ -80,7 +80,8 @@ INSTANTIATE_TEST_SUITE_P(Robots, SpeedFormula,
 class Inversion : public ::testing::TestWithParam<std::string> {};
 
 // Forward, then at once backward: one inversion (all tokens exchanged), and the robot walks
-// back at least 3 cm from where it was when the command changed, without falling.
+// back at least 3 cm from where it was when the command changed, without falling, and no two
+// neighbouring feet are off the ground at once (genghis2 had 58 such ticks before the latch).
 TEST_P(Inversion, ASuddenBackwardCommandExchangesTheTokensOnceAndTheRobotWalksBack) {
   const Scenario scenario = LoadShippedScenario("walking/inversion-" + GetParam());
   const double t_inversion = scenario.commands.at(1).t;
@@ -94,6 +95,7 @@ TEST_P(Inversion, ASuddenBackwardCommandExchangesTheTokensOnceAndTheRobotWalksBa
   EXPECT_EQ(r.metrics.direction_inversions, 1);
   EXPECT_GT(x_at_inversion, 0.05);  // it had walked forward
   EXPECT_LT(r.metrics.displacement.x(), x_at_inversion - 0.03);
+  EXPECT_EQ(r.metrics.rule1_violations, 0);
 }
 
 INSTANTIATE_TEST_SUITE_P(Robots, Inversion, ::testing::Values("genghis2", "hexapod3", "octopod3"),
@@ -101,8 +103,9 @@ INSTANTIATE_TEST_SUITE_P(Robots, Inversion, ::testing::Values("genghis2", "hexap
 
 // Opposite strokes on the two sides turn the robot on the spot, left for turn > 0. The paper's
 // Genghis II turns at about 8 deg/s; with foot switches ours does at least that. (Load-only
-// genghis2 turns at 5.0 deg/s and hexapod3 at 7.6: reported in issue 5, checked here only for
-// direction, staying on the spot and not falling.)
+// genghis2 turns at 5.7 deg/s, hexapod3 at 7.6 and octopod3 at 6.5: reported in issue 5,
+// checked here only for direction, staying on the spot, Rule 1 by the ground truth and not
+// falling; genghis2 had 170 Rule 1 ticks before the latch.)
 TEST(TurnOnTheSpot, WithFootSwitchesGenghis2TurnsAtLeastAsFastAsThePapersRobot) {
   const RunResult r = RunScenario(LoadShippedScenario("walking/turn-on-spot-genghis2-contacts"));
   RecordProperty("yaw_rate_deg_s", std::to_string((r.metrics.mean_yaw_rate * 57.2958)));
@@ -119,6 +122,7 @@ TEST_P(TurnsOnTheSpot, LeftWithoutWandering) {
   EXPECT_FALSE(r.metrics.fell);
   EXPECT_GT((r.metrics.mean_yaw_rate * 57.2958), 3.0);
   EXPECT_LT(r.metrics.displacement.norm(), 0.05);
+  EXPECT_EQ(r.metrics.rule1_violations, 0);
 }
 
 INSTANTIATE_TEST_SUITE_P(Robots, TurnsOnTheSpot,

@@ -51,6 +51,11 @@ struct MovementConfig {
   double stroke = 0.06;        // m, stroke length S at full speed
   double step_height = 0.025;  // m, how high a stepping foot is lifted
   double step_speed = 0.25;    // m/s, how fast it is lifted and carried forward
+  // A supporting leg whose load cannot be read in this tick (on Genghis II, whenever the
+  // balances move its joints) counts as on the ground if its last valid reading was loaded, so
+  // its neighbours may step. false: the paper's robot, whose neighbours wait for a fresh reading
+  // (its Figure 5, mark C).
+  bool latch_support = true;
   // Quadrupeds: how far inside the triangle of the other three feet the body must be before a
   // leg lifts (m).
   double quadruped_margin = 0.015;

@@ -64,3 +64,9 @@ legs:
   - {name: rear_right, type: phantom_leg, mount: {xyz: [-0.16, -0.06, 0.0], yaw_deg: -135}, reference_foot: [-0.266066, -0.166066, -0.10]}
 
 # neighbour_ring is left out: derived from the geometry, 1-3-5-7-8-6-4-2.
+
+# How the controller walks it (docs/robot-format.md, walking): its feet are 17 cm apart along a
+# side, so a 7 cm stroke (10 cm got stuck on the steps), and the balances may move a foot at
+# 0.2 m/s. On the course's 47 set-ups this reached 47 goals, 19 % sooner on the 45 both reached,
+# against 45 with the defaults (6 cm, 0.05 m/s).
+walking: {stroke: 0.07, max_foot_speed: 0.2}

@@ -51,6 +51,14 @@ double Positive(const YamlReader& value, const std::string& unit) {
   return v;
 }
 
+double InRange(const YamlReader& value, double lo, double hi, const std::string& unit) {
+  double v = value.AsDouble();
+  if (!(v > lo && v <= hi)) {
+    value.Fail("a number in (" + FormatNumber(lo) + ", " + FormatNumber(hi) + "] (" + unit + ")");
+  }
+  return v;
+}
+
 Vec3 PositiveVec3(const YamlReader& value, const std::string& unit) {
   Vec3 v = value.AsVec3();
   if (!(v.minCoeff() > 0.0)) value.Fail("3 numbers > 0 (" + unit + ")");
@@ -75,6 +83,17 @@ Inertial ReadInertial(const YamlReader& part) {
     inertia.Fail("principal moments (kg m^2) each at most the sum of the other two");
   }
   return inertial;
+}
+
+// the controller's defaults for this robot, in the ranges a scenario's keys accept
+WalkingDefaults ReadWalking(const YamlReader& walking) {
+  walking.ExpectKeys({"stroke", "max_foot_speed"});
+  WalkingDefaults defaults;
+  if (walking["stroke"].present()) defaults.stroke = InRange(walking["stroke"], 0.0, 0.5, "m");
+  if (walking["max_foot_speed"].present()) {
+    defaults.max_foot_speed = InRange(walking["max_foot_speed"], 0.0, 1.0, "m/s");
+  }
+  return defaults;
 }
 
 SensorSuite ReadSensors(const YamlReader& sensors) {
@@ -293,7 +312,7 @@ std::string ShippedRobots() {
 RobotModel ParseRobotYaml(const std::string& yaml_text, const std::string& file_name_for_messages) {
   const YamlReader root = YamlReader::Parse(yaml_text, file_name_for_messages);
   root.ExpectKeys(
-      {"name", "description", "body", "sensors", "leg_types", "legs", "neighbour_ring"});
+      {"name", "description", "body", "sensors", "leg_types", "legs", "neighbour_ring", "walking"});
   RobotModel robot;
   robot.name = ReadName(root["name"]);
   root.OptionalString("description");
@@ -319,6 +338,7 @@ RobotModel ParseRobotYaml(const std::string& yaml_text, const std::string& file_
 
   const YamlReader ring = root["neighbour_ring"];
   robot.neighbour_ring = ring.present() ? ReadRing(ring, count) : RingFromGeometry(robot);
+  if (root["walking"].present()) robot.walking = ReadWalking(root["walking"]);
   return robot;
 }
 

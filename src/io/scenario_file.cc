@@ -367,9 +367,8 @@ std::vector<LegMove> ReadLegMoves(const YamlReader& list, int leg_count) {
 }
 
 // how fast the balances may move the feet, and how fast they close on the optimum
-BalanceConfig ReadPostureLevel(const YamlReader& map) {
+BalanceConfig ReadPostureLevel(const YamlReader& map, BalanceConfig config) {
   map.ExpectKeys({"max_foot_speed", "rate"});
-  BalanceConfig config;
   config.max_foot_speed =
       Checked(map, "max_foot_speed", kMaxFootSpeed, "m/s", config.max_foot_speed);
   if (map["rate"].present()) config.rate.setConstant(Checked(map["rate"], kBalanceRate, "1/s"));
@@ -560,10 +559,10 @@ StepOrder ReadStepOrder(const YamlReader& list, const RobotModel& robot) {
   return order;
 }
 
-MovementConfig ReadMovement(const YamlReader& map, const std::string& robot_file) {
+MovementConfig ReadMovement(const YamlReader& map, const std::string& robot_file,
+                            MovementConfig config) {
   map.ExpectKeys({"start_both_tokens", "start_token_holders", "step_order", "stroke", "step_height",
                   "step_speed", "latch_support"});
-  MovementConfig config;
   config.stroke = Checked(map, "stroke", kStroke, "m", config.stroke);
   config.step_height = Checked(map, "step_height", kStepLift, "m", config.step_height);
   config.step_speed = Checked(map, "step_speed", kLegSpeed, "m/s", config.step_speed);
@@ -596,6 +595,10 @@ Scenario ParseScenarioYaml(const std::string& text, const std::string& file_name
   scenario.name = name.AsString();
   if (scenario.name.empty()) name.Fail("a non-empty name");
   scenario.robot_file = ReadRobot(root["robot"], base_dir);
+  // the robot's own walking defaults first; the scenario's keys below override them
+  const WalkingDefaults walking = LoadRobotFile(scenario.robot_file).walking;
+  if (walking.stroke) scenario.movement.stroke = *walking.stroke;
+  if (walking.max_foot_speed) scenario.posture_level.max_foot_speed = *walking.max_foot_speed;
   scenario.duration = Checked(root, "duration", kDuration, "s", scenario.duration);
   if (root["seed"].present()) scenario.seed = root["seed"].AsUnsigned();
 
@@ -616,7 +619,7 @@ Scenario ParseScenarioYaml(const std::string& text, const std::string& file_name
   scenario.goal = ReadGoal(root["goal"]);
   if (root["physics"].present()) scenario.physics = ReadPhysics(root["physics"]);
   if (root["posture_level"].present()) {
-    scenario.posture_level = ReadPostureLevel(root["posture_level"]);
+    scenario.posture_level = ReadPostureLevel(root["posture_level"], scenario.posture_level);
   }
   if (root["terrain_level"].present()) {
     scenario.terrain_level = ReadTerrainLevel(root["terrain_level"]);
@@ -626,7 +629,7 @@ Scenario ParseScenarioYaml(const std::string& text, const std::string& file_name
     scenario.leg_moves = ReadLegMoves(root["leg_moves"], kMaxLegs);
   }
   if (root["movement"].present()) {
-    scenario.movement = ReadMovement(root["movement"], scenario.robot_file);
+    scenario.movement = ReadMovement(root["movement"], scenario.robot_file, scenario.movement);
   }
   if (root["controller"].present()) scenario.controller = ReadController(root["controller"]);
   if (root["fixed_tripod"].present()) {

@@ -224,6 +224,27 @@ TEST(RobotFile, EightLeggedRobotGetsItsRingFromGeometry) {
   ExpectReferenceConsistent(robot);
 }
 
+TEST(RobotFile, ReadsTheWalkingDefaultsAndLeavesUnsetOnesUnset) {
+  const RobotModel both =
+      ParseRobotYaml(kCrawler + "walking: {stroke: 0.08, max_foot_speed: 0.2}\n", "test.yaml");
+  EXPECT_EQ(both.walking.stroke, 0.08);
+  EXPECT_EQ(both.walking.max_foot_speed, 0.2);
+  const RobotModel one = ParseRobotYaml(kCrawler + "walking: {stroke: 0.07}\n", "test.yaml");
+  EXPECT_EQ(one.walking.stroke, 0.07);
+  EXPECT_FALSE(one.walking.max_foot_speed.has_value());
+  const RobotModel none = ParseRobotYaml(kCrawler, "test.yaml");
+  EXPECT_FALSE(none.walking.stroke.has_value());
+  EXPECT_FALSE(none.walking.max_foot_speed.has_value());
+}
+
+TEST(RobotFileRejects, WalkingDefaultsOutOfRangeOrUnknown) {
+  EXPECT_TRUE(RejectsField(kCrawler + "walking: {stroke: 0}\n", "walking.stroke"));
+  EXPECT_TRUE(RejectsField(kCrawler + "walking: {stroke: 0.6}\n", "walking.stroke"));
+  EXPECT_TRUE(RejectsField(kCrawler + "walking: {max_foot_speed: -1}\n", "walking.max_foot_speed"));
+  EXPECT_TRUE(RejectsField(kCrawler + "walking: {max_foot_speed: .nan}\n", "walking.max_foot_speed"));
+  EXPECT_TRUE(RejectsField(kCrawler + "walking: {period: 1}\n", "walking.period"));
+}
+
 TEST(RobotFile, StoresAGivenRingZeroBased) {
   const RobotModel robot = ParseRobotYaml(kCrawler + "neighbour_ring: [1, 2, 4, 3]\n", "test.yaml");
   const std::array<int, 4> ring = {0, 1, 3, 2};

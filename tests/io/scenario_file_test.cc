@@ -285,6 +285,22 @@ TEST(ScenarioFile, TheTerrainLevelAndMovementNumbersAreRead) {
   EXPECT_TRUE(plain.movement.latch_support);
 }
 
+// A robot file's walking defaults (octopod3 has them) are the scenario's unless the scenario
+// sets its own; a robot without them (genghis2) keeps the controller's defaults.
+TEST(ScenarioFile, TheRobotsWalkingDefaultsApplyUnlessTheScenarioSetsItsOwn) {
+  const std::string octopod = "name: t\nrobot: octopod3\n";
+  const Scenario plain = Parse(octopod);
+  EXPECT_EQ(plain.movement.stroke, 0.07);
+  EXPECT_EQ(plain.posture_level.max_foot_speed, 0.2);
+  const Scenario own = Parse(octopod + "movement: {stroke: 0.05}\nposture_level: {rate: 4}\n");
+  EXPECT_EQ(own.movement.stroke, 0.05);
+  EXPECT_EQ(own.posture_level.max_foot_speed, 0.2);  // not set there: the robot's
+  EXPECT_EQ(own.posture_level.rate[0], 4.0);
+  const Scenario genghis = Parse(kMinimal);
+  EXPECT_EQ(genghis.movement.stroke, MovementConfig().stroke);
+  EXPECT_EQ(genghis.posture_level.max_foot_speed, BalanceConfig().max_foot_speed);
+}
+
 TEST(ScenarioFileRejects, TerrainLevelAndMovementNumbersOutOfRange) {
   const std::vector<std::pair<std::string, std::string>> cases = {
       {"terrain_level: {support_fraction: 0}", "terrain_level.support_fraction"},

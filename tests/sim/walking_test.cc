@@ -64,14 +64,16 @@ TEST(WalksOnFlatGroundHexapod3,
   EXPECT_GT(r.metrics.mean_speed, 0.03);
 }
 
-// Eight legs, Rule 1 as is: the same, by the ground truth, with a wider margin (14.2 cm when
-// written: four feet stand at a time, spread over a longer body), and at least 3 cm/s.
+// Eight legs, Rule 1 as is: the same, by the ground truth, with a wider margin (13.9 cm when
+// written: four feet stand at a time, spread over a longer body), and faster than the paper's
+// Genghis II (5 cm/s): with its robot file's walking defaults (a 7 cm stroke, the balances at
+// up to 0.2 m/s) it walks 6.3 cm/s (4.2 with the controller's defaults).
 TEST(WalksOnFlatGroundOctopod3,
-     KeepsRuleOneByTheGroundTruthAndWalksAtLeastThreeCentimetresASecond) {
+     KeepsRuleOneByTheGroundTruthAndWalksFasterThanThePapersRobot) {
   const RunResult r = RunScenario(LoadShippedScenario("walking/flat-octopod3"));
   ExpectRuleOneAndSupportKept(r, 0.08);
   RecordProperty("mean_speed_cm_s", std::to_string(r.metrics.mean_speed * 100));
-  EXPECT_GT(r.metrics.mean_speed, 0.03);
+  EXPECT_GT(r.metrics.mean_speed, 0.05);
 }
 
 // genghis2 with load sensing only: its steps come down at 0.065 m/s between the pauses its load

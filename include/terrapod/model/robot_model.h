@@ -9,6 +9,7 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <optional>
 #include <cstddef>
 #include <string>
 
@@ -87,6 +88,14 @@ struct SensorSuite {
   double range_max = 0.8;        // m
 };
 
+// How the controller should walk this robot, where its file says (its `walking` section): the
+// defaults of a scenario for it, which the scenario's own movement and posture_level keys
+// override. Unset: the controller's defaults (MovementConfig, BalanceConfig).
+struct WalkingDefaults {
+  std::optional<double> stroke;          // m, the stroke at full speed
+  std::optional<double> max_foot_speed;  // m/s, how fast the balances may move a foot
+};
+
 struct RobotModel {
   std::string name;
   BodyModel body;
@@ -97,6 +106,7 @@ struct RobotModel {
   std::array<LegModel, kMaxLegs> legs{};
   // A closed circuit around the body, as 0-based leg indices: ring[k] neighbours ring[k +- 1].
   std::array<int, kMaxLegs> neighbour_ring{};
+  WalkingDefaults walking;
 
   // The two neighbours of leg `leg` on the ring (0-based indices).
   std::array<int, 2> Neighbours(int leg) const;

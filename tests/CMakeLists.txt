@@ -37,6 +37,8 @@ foreach(case unknown-key wrong-type unknown-terrain out-of-range missing-robot s
     COMMAND ${expect} "${case}.yaml" $<TARGET_FILE:terrapod> run ${bad}/${case}.yaml)
   set_tests_properties(cli.run_rejects.${case} PROPERTIES LABELS scenario)
 endforeach()
+add_test(NAME cli.run_rejects.robot-walking
+  COMMAND ${expect} "bad-walking.yaml:51: walking.stroke" $<TARGET_FILE:terrapod> run ${bad}/robot-walking.yaml)
 add_test(NAME cli.run_rejects.missing-file
   COMMAND ${expect} "no-such-file.yaml" $<TARGET_FILE:terrapod> run no-such-file.yaml)
 add_test(NAME cli.run_rejects.unwritable-json
@@ -50,7 +52,8 @@ add_test(NAME cli.sensing_rejects.missing-log
 set_tests_properties(cli.sensing_rejects.missing-log PROPERTIES LABELS scenario)
 add_test(NAME cli.posture_rejects.bad-robot
   COMMAND ${expect} "nosuch" $<TARGET_FILE:terrapod> posture nosuch)
-set_tests_properties(cli.run_rejects.missing-file cli.run_rejects.unwritable-json
+set_tests_properties(cli.run_rejects.robot-walking cli.run_rejects.missing-file
+  cli.run_rejects.unwritable-json
   cli.posture_rejects.bad-robot PROPERTIES LABELS scenario)
 
 # terrapod bench on a three-scenario course: the outputs exist and agree, whatever the job count.

@@ -7,6 +7,7 @@
 #include "subcommands.h"
 #include "terrapod/io/robot_file.h"
 #include "terrapod/model/reach.h"
+#include "terrapod/movement/movement_level.h"
 #include "terrapod/posture/balances.h"
 
 namespace terrapod::cli {
@@ -55,6 +56,12 @@ void AddRobotCommand(CLI::App& app) {
       }
     }
     std::printf("\n");
+    // how the controller walks it: the robot file's walking defaults, or the controller's own
+    const double stroke = robot.walking.stroke.value_or(MovementConfig{}.stroke);
+    const double foot_speed = robot.walking.max_foot_speed.value_or(BalanceConfig{}.max_foot_speed);
+    std::printf("walking: stroke %.1f cm%s, balances' foot speed up to %.2f m/s%s\n", 100 * stroke,
+                robot.walking.stroke ? " (robot file)" : "", foot_speed,
+                robot.walking.max_foot_speed ? " (robot file)" : "");
   });
 }
 

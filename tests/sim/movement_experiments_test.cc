@@ -102,27 +102,23 @@ INSTANTIATE_TEST_SUITE_P(Robots, Inversion, ::testing::Values("genghis2", "hexap
                          ParamName());
 
 // Opposite strokes on the two sides turn the robot on the spot, left for turn > 0. The paper's
-// Genghis II turns at about 8 deg/s; with foot switches ours does at least that. (Load-only
-// genghis2 turns at 5.7 deg/s and hexapod3 at 7.6: reported in issue 5,
-// checked here only for direction, staying on the spot, Rule 1 by the ground truth and not
+// Genghis II turns at about 8 deg/s; ours does at least that with foot switches, and octopod3
+// with its robot file's walking defaults (9.0 deg/s when written; 6.5 with the controller's
+// defaults). (Load-only genghis2 turns at 5.7 deg/s and hexapod3 at 7.6: reported in issue 5,
+// checked below only for direction, staying on the spot, Rule 1 by the ground truth and not
 // falling; genghis2 had 170 Rule 1 ticks before the latch.)
-TEST(TurnOnTheSpot, WithFootSwitchesGenghis2TurnsAtLeastAsFastAsThePapersRobot) {
-  const RunResult r = RunScenario(LoadShippedScenario("walking/turn-on-spot-genghis2-contacts"));
+class TurnsAsFastAsThePapersRobot : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(TurnsAsFastAsThePapersRobot, AtLeastEightDegreesASecond) {
+  const RunResult r = RunScenario(LoadShippedScenario("walking/turn-on-spot-" + GetParam()));
   RecordProperty("yaw_rate_deg_s", std::to_string((r.metrics.mean_yaw_rate * 57.2958)));
   EXPECT_FALSE(r.metrics.fell);
   EXPECT_GE((r.metrics.mean_yaw_rate * 57.2958), 8.0);
   EXPECT_LT(r.metrics.displacement.norm(), 0.05);
 }
 
-// octopod3, with its robot file's walking defaults, turns at least as fast as the paper's robot
-// too (9.0 deg/s when written; 6.5 with the controller's defaults).
-TEST(TurnOnTheSpot, Octopod3TurnsAtLeastAsFastAsThePapersRobot) {
-  const RunResult r = RunScenario(LoadShippedScenario("walking/turn-on-spot-octopod3"));
-  RecordProperty("yaw_rate_deg_s", std::to_string((r.metrics.mean_yaw_rate * 57.2958)));
-  EXPECT_FALSE(r.metrics.fell);
-  EXPECT_GE((r.metrics.mean_yaw_rate * 57.2958), 8.0);
-  EXPECT_LT(r.metrics.displacement.norm(), 0.05);
-}
+INSTANTIATE_TEST_SUITE_P(Robots, TurnsAsFastAsThePapersRobot,
+                         ::testing::Values("genghis2-contacts", "octopod3"), ParamName());
 
 class TurnsOnTheSpot : public ::testing::TestWithParam<std::string> {};
 

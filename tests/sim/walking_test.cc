@@ -68,8 +68,7 @@ TEST(WalksOnFlatGroundHexapod3,
 // written: four feet stand at a time, spread over a longer body), and faster than the paper's
 // Genghis II (5 cm/s): with its robot file's walking defaults (a 7 cm stroke, the balances at
 // up to 0.2 m/s) it walks 6.3 cm/s (4.2 with the controller's defaults).
-TEST(WalksOnFlatGroundOctopod3,
-     KeepsRuleOneByTheGroundTruthAndWalksFasterThanThePapersRobot) {
+TEST(WalksOnFlatGroundOctopod3, KeepsRuleOneByTheGroundTruthAndWalksFasterThanThePapersRobot) {
   const RunResult r = RunScenario(LoadShippedScenario("walking/flat-octopod3"));
   ExpectRuleOneAndSupportKept(r, 0.08);
   RecordProperty("mean_speed_cm_s", std::to_string(r.metrics.mean_speed * 100));

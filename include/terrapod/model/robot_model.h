@@ -9,8 +9,8 @@
 
 #include <Eigen/Core>
 #include <array>
-#include <optional>
 #include <cstddef>
+#include <optional>
 #include <string>
 
 namespace terrapod {

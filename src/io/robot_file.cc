@@ -51,10 +51,13 @@ double Positive(const YamlReader& value, const std::string& unit) {
   return v;
 }
 
-double InRange(const YamlReader& value, double lo, double hi, const std::string& unit) {
+// a number in (lo, hi], or in [lo, hi] if closed_lo
+double InRange(const YamlReader& value, double lo, double hi, const std::string& unit,
+               bool closed_lo = false) {
   double v = value.AsDouble();
-  if (!(v > lo && v <= hi)) {
-    value.Fail("a number in (" + FormatNumber(lo) + ", " + FormatNumber(hi) + "] (" + unit + ")");
+  if (!((closed_lo ? v >= lo : v > lo) && v <= hi)) {
+    value.Fail(std::string("a number in ") + (closed_lo ? "[" : "(") + FormatNumber(lo) + ", " +
+               FormatNumber(hi) + "] (" + unit + ")");
   }
   return v;
 }
@@ -85,13 +88,14 @@ Inertial ReadInertial(const YamlReader& part) {
   return inertial;
 }
 
-// the controller's defaults for this robot, in the ranges a scenario's keys accept
+// the controller's defaults for this robot, within the ranges a scenario's keys accept (a
+// stroke of 0 would make a robot that never walks)
 WalkingDefaults ReadWalking(const YamlReader& walking) {
   walking.ExpectKeys({"stroke", "max_foot_speed"});
   WalkingDefaults defaults;
   if (walking["stroke"].present()) defaults.stroke = InRange(walking["stroke"], 0.0, 0.5, "m");
   if (walking["max_foot_speed"].present()) {
-    defaults.max_foot_speed = InRange(walking["max_foot_speed"], 0.0, 1.0, "m/s");
+    defaults.max_foot_speed = InRange(walking["max_foot_speed"], 0.005, 1.0, "m/s", true);
   }
   return defaults;
 }

@@ -240,7 +240,8 @@ TEST(RobotFile, ReadsTheWalkingDefaultsAndLeavesUnsetOnesUnset) {
 TEST(RobotFileRejects, WalkingDefaultsOutOfRangeOrUnknown) {
   EXPECT_TRUE(RejectsField(kCrawler + "walking: {stroke: 0}\n", "walking.stroke"));
   EXPECT_TRUE(RejectsField(kCrawler + "walking: {stroke: 0.6}\n", "walking.stroke"));
-  EXPECT_TRUE(RejectsField(kCrawler + "walking: {max_foot_speed: -1}\n", "walking.max_foot_speed"));
+  EXPECT_TRUE(
+      RejectsField(kCrawler + "walking: {max_foot_speed: 0.004}\n", "walking.max_foot_speed"));
   EXPECT_TRUE(
       RejectsField(kCrawler + "walking: {max_foot_speed: .nan}\n", "walking.max_foot_speed"));
   EXPECT_TRUE(RejectsField(kCrawler + "walking: {period: 1}\n", "walking.period"));

@@ -559,8 +559,7 @@ StepOrder ReadStepOrder(const YamlReader& list, const RobotModel& robot) {
   return order;
 }
 
-MovementConfig ReadMovement(const YamlReader& map, const std::string& robot_file,
-                            MovementConfig config) {
+MovementConfig ReadMovement(const YamlReader& map, const RobotModel& robot, MovementConfig config) {
   map.ExpectKeys({"start_both_tokens", "start_token_holders", "step_order", "stroke", "step_height",
                   "step_speed", "latch_support"});
   config.stroke = Checked(map, "stroke", kStroke, "m", config.stroke);
@@ -573,8 +572,6 @@ MovementConfig ReadMovement(const YamlReader& map, const std::string& robot_file
   if (both.present() && holders.present()) {
     holders.Fail("at most one of start_both_tokens and start_token_holders", "both");
   }
-  if (!both.present() && !holders.present() && !order.present()) return config;
-  const RobotModel robot = LoadRobotFile(robot_file);
   if (both.present()) config.start_token_holders = ReadBothTokens(both, robot);
   if (holders.present()) config.start_token_holders = ReadTokenHolders(holders, robot);
   if (order.present()) config.step_order = ReadStepOrder(order, robot);
@@ -596,7 +593,8 @@ Scenario ParseScenarioYaml(const std::string& text, const std::string& file_name
   if (scenario.name.empty()) name.Fail("a non-empty name");
   scenario.robot_file = ReadRobot(root["robot"], base_dir);
   // the robot's own walking defaults first; the scenario's keys below override them
-  const WalkingDefaults walking = LoadRobotFile(scenario.robot_file).walking;
+  const RobotModel robot = LoadRobotFile(scenario.robot_file);
+  const WalkingDefaults& walking = robot.walking;
   if (walking.stroke) scenario.movement.stroke = *walking.stroke;
   if (walking.max_foot_speed) scenario.posture_level.max_foot_speed = *walking.max_foot_speed;
   scenario.duration = Checked(root, "duration", kDuration, "s", scenario.duration);
@@ -629,7 +627,7 @@ Scenario ParseScenarioYaml(const std::string& text, const std::string& file_name
     scenario.leg_moves = ReadLegMoves(root["leg_moves"], kMaxLegs);
   }
   if (root["movement"].present()) {
-    scenario.movement = ReadMovement(root["movement"], scenario.robot_file, scenario.movement);
+    scenario.movement = ReadMovement(root["movement"], robot, scenario.movement);
   }
   if (root["controller"].present()) scenario.controller = ReadController(root["controller"]);
   if (root["fixed_tripod"].present()) {

@@ -157,6 +157,16 @@ DrivingRun RunDriving(const Scenario& scenario) {
 
 DrivingRun RunDriving(const std::string& name) { return RunDriving(LoadShippedScenario(name)); }
 
+// A shipped driving scenario with its first terrain feature (the wall, the cliff's edge) moved
+// to x; the farthest the body got is recorded.
+DrivingRun RunDrivingWithFeatureAt(const std::string& name, double x) {
+  Scenario scenario = LoadShippedScenario(name);
+  scenario.terrain.at(0).x = x;
+  const DrivingRun run = RunDriving(scenario);
+  ::testing::Test::RecordProperty("front_most_cm", std::to_string(run.front_most * 100));
+  return run;
+}
+
 // A robot-and-placement case's name: ("genghis2", 0.40) with "wall" is genghis2_wall_40cm.
 auto PlacementName(const std::string& what) {
   return [what](const ::testing::TestParamInfo<std::tuple<std::string, double>>& info) {
@@ -189,10 +199,7 @@ class WallAhead : public ::testing::TestWithParam<std::tuple<std::string, double
 
 TEST_P(WallAhead, TheWhiskersTurnTheRobotAway) {
   const auto& [robot, wall] = GetParam();
-  Scenario scenario = LoadShippedScenario("driving/wall-" + robot);
-  scenario.terrain.at(0).x = wall;
-  const DrivingRun run = RunDriving(scenario);
-  RecordProperty("front_most_cm", std::to_string(run.front_most * 100));
+  const DrivingRun run = RunDrivingWithFeatureAt("driving/wall-" + robot, wall);
   EXPECT_FALSE(run.result.metrics.fell);
   EXPECT_GE(run.last.avoid_turns + run.last.back_offs, 1);
   EXPECT_LT(run.front_most, wall - 0.15);
@@ -229,11 +236,8 @@ class CliffAhead : public ::testing::TestWithParam<std::tuple<std::string, doubl
 
 TEST_P(CliffAhead, TheRangeSensorsSeeItTheRobotTurnsAwayAndNeverFalls) {
   const auto& [robot, edge] = GetParam();
-  Scenario scenario = LoadShippedScenario("driving/cliff-" + robot);
-  scenario.terrain.at(0).x = edge;
-  const DrivingRun run = RunDriving(scenario);
-  const double half_length = LoadRobotFile(scenario.robot_file).body.size.x() / 2;
-  RecordProperty("front_most_cm", std::to_string(run.front_most * 100));
+  const DrivingRun run = RunDrivingWithFeatureAt("driving/cliff-" + robot, edge);
+  const double half_length = LoadRobotFile(ResolveRobotPath(robot)).body.size.x() / 2;  // shipped
   EXPECT_FALSE(run.result.metrics.fell);
   EXPECT_GE(run.last.drops, 1);
   EXPECT_LT(run.front_most + half_length, edge);

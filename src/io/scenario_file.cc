@@ -91,6 +91,7 @@ constexpr Range kTrialDepth{.lo = 0.01, .hi = 1};  // 1 m: no foothold is ever o
 constexpr Range kCliffDrop{.lo = 0.01, .hi = 2};
 constexpr Range kBackOffTurn{.lo = 0, .hi = 3.15};
 constexpr int kMaxSearchPositions = 64;
+constexpr int kMaxDeepFootholdReadings = 100;
 constexpr Range kStepLift{.lo = 0, .hi = 0.3, .open_lo = true};
 constexpr Range kPeriod{.lo = 0.05, .hi = 60};
 constexpr Range kDuty{.lo = 0.5, .hi = 1, .open_hi = true};
@@ -107,6 +108,17 @@ double Checked(const YamlReader& map, std::string_view key, const Range& range,
                const std::string& unit, double fallback) {
   const YamlReader value = map[key];
   return value.present() ? Checked(value, range, unit) : fallback;
+}
+
+// An optional whole number in [lo, hi]: `fallback` when the key is absent or empty.
+int CheckedInt(const YamlReader& map, std::string_view key, int lo, int hi, int fallback) {
+  const YamlReader value = map[key];
+  if (!value.present()) return fallback;
+  const int v = value.AsInt();
+  if (v < lo || v > hi) {
+    value.Fail("a whole number in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+  }
+  return v;
 }
 
 Eigen::Vector2d Size(const YamlReader& value) {
@@ -380,7 +392,8 @@ TerrainConfig ReadTerrainLevel(const YamlReader& map) {
   map.ExpectKeys({"ground_accommodation", "foothold_search", "leg_collision_avoidance",
                   "slope_adaptation", "slope_mode", "obstacle_avoidance", "extreme_situations",
                   "support_fraction", "descent_speed", "search_step", "search_positions",
-                  "extreme_descent", "collision_lag", "paused_step_descent_speed", "trial_depth"});
+                  "extreme_descent", "collision_lag", "paused_step_descent_speed", "trial_depth",
+                  "deep_foothold_readings"});
   TerrainConfig config;
   config.support_fraction =
       Checked(map, "support_fraction", kSupportFraction, "", config.support_fraction);
@@ -388,16 +401,15 @@ TerrainConfig ReadTerrainLevel(const YamlReader& map) {
   config.paused_step_descent_speed =
       Checked(map, "paused_step_descent_speed", kLegSpeed, "m/s", config.paused_step_descent_speed);
   config.search_step = Checked(map, "search_step", kSearchStep, "m", config.search_step);
-  if (const YamlReader positions = map["search_positions"]; positions.present()) {
-    config.search_positions = positions.AsInt();
-    if (config.search_positions < 0 || config.search_positions > kMaxSearchPositions) {
-      positions.Fail("a whole number in [0, " + std::to_string(kMaxSearchPositions) + "]");
-    }
-  }
+  config.search_positions =
+      CheckedInt(map, "search_positions", 0, kMaxSearchPositions, config.search_positions);
   config.extreme_descent =
       Checked(map, "extreme_descent", kExtremeDescent, "m", config.extreme_descent);
   config.collision_lag = Checked(map, "collision_lag", kCollisionLag, "m", config.collision_lag);
   config.trial_depth = Checked(map, "trial_depth", kTrialDepth, "m", config.trial_depth);
+  // at least the two readings any landing needs
+  config.deep_foothold_readings = CheckedInt(
+      map, "deep_foothold_readings", 2, kMaxDeepFootholdReadings, config.deep_foothold_readings);
   for (auto [key, value] : {std::pair{"ground_accommodation", &config.ground_accommodation},
                             {"foothold_search", &config.foothold_search},
                             {"leg_collision_avoidance", &config.leg_collision_avoidance},

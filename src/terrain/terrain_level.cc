@@ -36,7 +36,11 @@ Vec6 TerrainLevel::Step(const SensorFrame& frame, double dt, PostureCommand& com
                                         frame.has_foot_contacts, frame.foot_contact[i], threshold)
                                 .support;
     // a foot found loaded is believed on the second valid reading in a row: a leg that has
-    // just stopped a fast move reads its own deceleration as load, for a tick or two
+    // just stopped a fast move reads its own deceleration as load, for a tick or two; a step's
+    // foot found loaded far below the foothold it left, only after more
+    const bool deep =
+        s.stepping && command.feet.p_BF[i].z() < s.step_origin.z() - config_.trial_depth;
+    const int confirming = deep ? config_.deep_foothold_readings : kConfirmingReadings;
     if (s.mode == LegTerrainMode::kShift) {
       s.loaded_readings = 0;  // a moving leg's readings are not counted
     } else if (reading != Support::kUnknown) {
@@ -44,7 +48,7 @@ Vec6 TerrainLevel::Step(const SensorFrame& frame, double dt, PostureCommand& com
     }
     s.support = reading;
     if (reading == Support::kLoaded && s.mode != LegTerrainMode::kSupport &&
-        s.loaded_readings < kConfirmingReadings) {
+        s.loaded_readings < confirming) {
       s.support = Support::kUnknown;  // hold still and read again
     }
     JointAngles& q = command.q[i];

@@ -45,6 +45,12 @@ struct TerrainConfig {
   // (foothold_trial.h). Deeper than 4 cm rough ground reaches from one foothold to the next,
   // shallower than a leg resting on an edge beyond which it found nothing.
   double trial_depth = 0.06;
+  // A stepping foot found loaded that deep is believed only after deep_foothold_readings valid
+  // loaded readings in a row (a shallower one after two): a leg hanging over a cliff while it
+  // searches reads its own accelerations as load for a few ticks, and its neighbours would
+  // step with the body resting on nothing. 10 (0.1 s on hexapod3) kept hexapod3 from falling
+  // off 3 of 4 cliff placements by the foothold cue alone, against 2 with the usual two.
+  int deep_foothold_readings = 10;
   // Leg collision avoidance: a foot lagging its command by collision_lag (m) along a horizontal
   // move is blocked; it skips by backing off skip_back and lifting skip_lift (m). Horizontal
   // moves go at shift_speed (m/s), with the foot lifted shift_lift (m) off the ground.

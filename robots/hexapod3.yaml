@@ -60,3 +60,8 @@ legs:
   - {name: rear_right, type: phantom_leg, mount: {xyz: [-0.12, -0.06, 0.0], yaw_deg: -135}, reference_foot: [-0.226066, -0.166066, -0.10]}
 
 # neighbour_ring is left out: derived from the geometry, 1-3-5-6-4-2.
+
+# How the controller walks it (docs/robot-format.md, walking): a 7 cm stroke, and the balances
+# may move a foot at 0.1 m/s. Smooth ground 6.4 cm/s (4.3 with the defaults, 6 cm and
+# 0.05 m/s); on the course's 47 set-ups 47 goals, 26 % sooner in all, against 46.
+walking: {stroke: 0.07, max_foot_speed: 0.1}

@@ -102,11 +102,11 @@ INSTANTIATE_TEST_SUITE_P(Robots, Inversion, ::testing::Values("genghis2", "hexap
                          ParamName());
 
 // Opposite strokes on the two sides turn the robot on the spot, left for turn > 0. The paper's
-// Genghis II turns at about 8 deg/s; ours does at least that with foot switches, and octopod3
-// with its robot file's walking defaults (9.0 deg/s when written; 6.5 with the controller's
-// defaults). (Load-only genghis2 turns at 5.7 deg/s and hexapod3 at 7.6: reported in issue 5,
-// checked below only for direction, staying on the spot, Rule 1 by the ground truth and not
-// falling; genghis2 had 170 Rule 1 ticks before the latch.)
+// Genghis II turns at about 8 deg/s; ours does at least that with foot switches, and hexapod3
+// and octopod3 with their robot files' walking defaults (10.6 and 9.0 deg/s when written; 7.6
+// and 6.5 with the controller's defaults). (Load-only genghis2 turns at 5.7 deg/s: reported in
+// issue 5, checked below only for direction, staying on the spot, Rule 1 by the ground truth
+// and not falling; it had 170 Rule 1 ticks before the latch.)
 class TurnsAsFastAsThePapersRobot : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(TurnsAsFastAsThePapersRobot, AtLeastEightDegreesASecond) {
@@ -118,7 +118,8 @@ TEST_P(TurnsAsFastAsThePapersRobot, AtLeastEightDegreesASecond) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Robots, TurnsAsFastAsThePapersRobot,
-                         ::testing::Values("genghis2-contacts", "octopod3"), ParamName());
+                         ::testing::Values("genghis2-contacts", "hexapod3", "octopod3"),
+                         ParamName());
 
 class TurnsOnTheSpot : public ::testing::TestWithParam<std::string> {};
 

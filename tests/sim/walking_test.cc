@@ -57,11 +57,14 @@ void ExpectRuleOneAndSupportKept(const RunResult& r, double least_margin) {
   EXPECT_GT(*r.metrics.min_stability_margin, least_margin);
 }
 
-TEST(WalksOnFlatGroundHexapod3,
-     KeepsRuleOneByTheGroundTruthAndWalksAtLeastThreeCentimetresASecond) {
+// Faster than the paper's Genghis II (5 cm/s) too, with its robot file's walking defaults (a
+// 7 cm stroke, the balances at up to 0.1 m/s): 6.44 cm/s when written (4.3 with the
+// controller's defaults).
+TEST(WalksOnFlatGroundHexapod3, KeepsRuleOneByTheGroundTruthAndWalksFasterThanThePapersRobot) {
   const RunResult r = RunScenario(LoadShippedScenario("walking/flat-hexapod3"));
   ExpectRuleOneAndSupportKept(r, 0.04);
-  EXPECT_GT(r.metrics.mean_speed, 0.03);
+  RecordProperty("mean_speed_cm_s", std::to_string(r.metrics.mean_speed * 100));
+  EXPECT_GT(r.metrics.mean_speed, 0.05);
 }
 
 // Eight legs, Rule 1 as is: the same, by the ground truth, with a wider margin (13.9 cm when

@@ -216,8 +216,11 @@ INSTANTIATE_TEST_SUITE_P(RobotsAndPlacements, WallAhead,
 // hexapod3's front feet find no ground past the edge, or a foothold well below the one they
 // left that fails its trial (the leg, pressed down while its neighbours step, reaches its
 // lowest position: a shin resting on the edge), and the repeated failures make the robot walk
-// back. It does not fall, and its centre never passes the edge. (It does not end turned away
-// on this placement, and genghis2 falls: see docs/walking-experiments.md.)
+// back. It does not fall, its centre never passes the edge, and it ends turned away by more
+// than 60 degrees (105 when written; with the edge at 0.30 and 0.40 m it turns 41 and 45, and
+// at 0.45 m it falls; genghis2 falls at all four: see docs/walking-experiments.md). A foothold
+// found that deep is believed only on its tenth loaded reading in a row: with two, a foot
+// hanging down the face read its own accelerations as load and the robot fell at 8.9 s.
 TEST(Driving, AtACliffHexapod3sFootholdSearchesAloneDetectItAndItDoesNotFall) {
   Scenario scenario = LoadShippedScenario("driving/cliff-hexapod3");
   scenario.drive_level.drop_sensing = false;
@@ -226,6 +229,7 @@ TEST(Driving, AtACliffHexapod3sFootholdSearchesAloneDetectItAndItDoesNotFall) {
   EXPECT_GE(run.last.cliffs, 1);
   EXPECT_EQ(run.last.drops, 0);
   EXPECT_LT(run.front_most, run.feature_x);
+  EXPECT_GT(std::abs(run.result.metrics.yaw_change), 60.0 * M_PI / 180);
 }
 
 // A cliff ahead, with the range sensors both robots have: the down-looking ones see the void

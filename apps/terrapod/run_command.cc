@@ -38,12 +38,17 @@ void PrintSummary(const sim::RunResult& r) {
       "  moved %.3f m (displacement %+.3f, %+.3f m), mean speed %.2f cm/s, turned %.1f deg\n",
       m.distance, m.displacement.x(), m.displacement.y(), m.mean_speed * 100,
       m.yaw_change * 180 / M_PI);
+  // a robot that walks off at once may never have every foot down, yet its margin is measured
+  // once the release is over (run_metrics.h)
   if (m.all_feet_contact_time) {
-    std::printf("  all feet on the ground at %.2f s; least stability margin %.1f mm\n",
-                *m.all_feet_contact_time,
-                m.min_stability_margin ? *m.min_stability_margin * 1000 : 0.0);
+    std::printf("  all feet on the ground at %.2f s", *m.all_feet_contact_time);
   } else {
-    std::printf("  the feet never were all on the ground together\n");
+    std::printf("  the feet never were all on the ground together");
+  }
+  if (m.min_stability_margin) {
+    std::printf("; least stability margin %.1f mm\n", *m.min_stability_margin * 1000);
+  } else {
+    std::printf("; no stability margin measured\n");
   }
   std::printf("  Rule 1 violations %d ticks, joint-limit hits %d ticks\n", m.rule1_violations,
               m.joint_limit_hits);

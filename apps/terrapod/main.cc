@@ -32,8 +32,8 @@ int main(int argc, char** argv) {
     return app.exit(e);
   } catch (const CLI::CallForAllHelp& e) {
     return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    app.exit(e);
+  } catch (const CLI::ParseError& e) {  // bad input: one line, as for the files
+    std::cerr << "terrapod: " << e.what() << "\n";
     return 2;
   } catch (const terrapod::InputError& e) {
     std::cerr << "terrapod: " << e.what() << "\n";

@@ -133,21 +133,22 @@ std::string RunsCsv(const std::vector<BenchRun>& runs) {
   std::string text =
       "file,family,difficulty,robot,controller,seed,outcome,success,fell,stuck,goal_time_s,"
       "sim_time_s,distance_m,mean_speed_m_s,mean_speed_bl_s,min_stability_margin_m,"
-      "rule1_violations,joint_limit_hits\n";
+      "rule1_violations,joint_limit_hits,start\n";
   for (const BenchRun& run : runs) {
     const RunMetrics& m = run.result.metrics;
     const BenchCase& c = run.bench_case;
-    text +=
-        c.file + "," + c.family + "," + std::to_string(c.difficulty) + "," + run.result.robot +
-        "," + run.result.controller + "," + std::to_string(run.result.seed) + "," + Outcome(run) +
-        "," + (m.success ? "1" : "0") + "," + (m.fell ? "1" : "0") + "," + (m.stuck ? "1" : "0") +
-        "," + (m.goal_time ? Format("%.2f", *m.goal_time) : "") + "," + Format("%.2f", m.sim_time) +
-        "," + Format("%.4f", m.distance) + "," + Format("%.5f", m.mean_speed) + "," +
-        Format("%.5f", m.mean_speed / c.body_length) + "," +
-        (m.min_stability_margin && std::isfinite(*m.min_stability_margin)
-             ? Format("%.5f", *m.min_stability_margin)
-             : "") +
-        "," + std::to_string(m.rule1_violations) + "," + std::to_string(m.joint_limit_hits) + "\n";
+    text += c.file + "," + c.family + "," + std::to_string(c.difficulty) + "," + run.result.robot +
+            "," + run.result.controller + "," + std::to_string(run.result.seed) + "," +
+            Outcome(run) + "," + (m.success ? "1" : "0") + "," + (m.fell ? "1" : "0") + "," +
+            (m.stuck ? "1" : "0") + "," + (m.goal_time ? Format("%.2f", *m.goal_time) : "") + "," +
+            Format("%.2f", m.sim_time) + "," + Format("%.4f", m.distance) + "," +
+            Format("%.5f", m.mean_speed) + "," + Format("%.5f", m.mean_speed / c.body_length) +
+            "," +
+            (m.min_stability_margin && std::isfinite(*m.min_stability_margin)
+                 ? Format("%.5f", *m.min_stability_margin)
+                 : "") +
+            "," + std::to_string(m.rule1_violations) + "," + std::to_string(m.joint_limit_hits) +
+            "," + std::to_string(c.start) + "\n";
   }
   return text;
 }
@@ -161,6 +162,7 @@ nlohmann::json BenchJson(const std::vector<BenchRun>& runs,
     j["file"] = run.bench_case.file;
     j["family"] = run.bench_case.family;
     j["difficulty"] = run.bench_case.difficulty;
+    j["start"] = run.bench_case.start;
     j["outcome"] = Outcome(run);
     j["error"] = run.error.empty() ? nlohmann::json(nullptr) : nlohmann::json(run.error);
     j["wall_time_s"] = run.wall_time;

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <filesystem>
 #include <mutex>
+#include <random>
 #include <thread>
 
 #include "sim/world.h"
@@ -33,8 +34,17 @@ std::vector<std::string> FindScenarioFiles(const std::string& dir) {
   return files;
 }
 
+void PerturbStart(int k, Scenario& scenario) {
+  if (k <= 0) return;
+  std::mt19937 rng(static_cast<std::mt19937::result_type>(k));
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  scenario.start_x += kStartShift * unit(rng);
+  scenario.start_y += kStartShift * unit(rng);
+  scenario.start_yaw += kStartTurn * unit(rng);
+}
+
 std::vector<BenchCase> PlanBench(const std::string& dir,
-                                 const std::vector<ControllerKind>& controllers) {
+                                 const std::vector<ControllerKind>& controllers, int starts) {
   std::vector<BenchCase> cases;
   for (const std::string& file : FindScenarioFiles(dir)) {
     const Scenario scenario = LoadScenarioFile(file);
@@ -46,11 +56,15 @@ std::vector<BenchCase> PlanBench(const std::string& dir,
     const RobotModel robot = LoadRobotFile(scenario.robot_file);
     c.robot = robot.name;
     c.body_length = robot.body.size.x();
-    for (ControllerKind controller : controllers) {
-      c.scenario = scenario;
-      c.scenario.controller = controller;
-      MakeScenarioController(robot, c.scenario);  // throws now for what it cannot run
-      cases.push_back(c);
+    for (int k = 0; k < std::max(1, starts); ++k) {
+      c.start = k;
+      for (ControllerKind controller : controllers) {
+        c.scenario = scenario;
+        PerturbStart(k, c.scenario);
+        c.scenario.controller = controller;
+        MakeScenarioController(robot, c.scenario);  // throws now for what it cannot run
+        cases.push_back(c);
+      }
     }
   }
   return cases;

@@ -64,6 +64,9 @@ add_test(NAME cli.bench.mini_course
 add_test(NAME cli.bench_rejects.unknown-controller
   COMMAND ${expect} "fixed-tripod" $<TARGET_FILE:terrapod> bench ${CMAKE_CURRENT_SOURCE_DIR}/cli/mini-course
   --controller wave --out ${CMAKE_CURRENT_BINARY_DIR}/bench-bad)
+add_test(NAME cli.bench_rejects.zero-starts
+  COMMAND ${expect} "--starts" $<TARGET_FILE:terrapod> bench ${CMAKE_CURRENT_SOURCE_DIR}/cli/mini-course
+  --starts 0 --out ${CMAKE_CURRENT_BINARY_DIR}/bench-bad)
 add_test(NAME cli.bench_rejects.missing-dir
   COMMAND ${expect} "no-such-course" $<TARGET_FILE:terrapod> bench no-such-course)
 add_test(NAME cli.bench_rejects.bad-scenario
@@ -73,6 +76,7 @@ add_test(NAME cli.bench_rejects.unloadable
   COMMAND ${expect} "unknown-key.yaml:4: gravity" $<TARGET_FILE:terrapod> bench
   ${CMAKE_CURRENT_SOURCE_DIR}/cli/bench-bad --out ${CMAKE_CURRENT_BINARY_DIR}/bench-bad)
 set_tests_properties(cli.bench.mini_course cli.bench_rejects.unknown-controller
+  cli.bench_rejects.zero-starts
   cli.bench_rejects.unloadable
   cli.bench_rejects.missing-dir cli.bench_rejects.bad-scenario PROPERTIES LABELS scenario)
 

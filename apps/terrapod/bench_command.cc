@@ -27,6 +27,7 @@ struct BenchOptions {
   std::string dir = std::string(TERRAPOD_SOURCE_DIR) + "/scenarios/course";
   std::vector<std::string> controllers;
   int jobs = 0;
+  int starts = 1;
   std::string out = "out/bench";
   bool quiet = false;
 };
@@ -77,7 +78,7 @@ void PrintLimits(const std::vector<sim::BenchCase>& cases) {
 
 void Bench(const BenchOptions& o) {
   const std::vector<ControllerKind> kinds = Controllers(o.controllers);
-  const std::vector<sim::BenchCase> cases = sim::PlanBench(o.dir, kinds);
+  const std::vector<sim::BenchCase> cases = sim::PlanBench(o.dir, kinds, o.starts);
   const int jobs = o.jobs > 0 ? o.jobs : std::max(1u, std::thread::hardware_concurrency());
   std::error_code error;
   std::filesystem::create_directories(o.out, error);
@@ -127,6 +128,11 @@ void AddBenchCommand(CLI::App& app) {
                   "terrapod or fixed-tripod; repeat for both (the default)");
   cmd->add_option("--jobs,-j", o->jobs, "Runs in parallel (default: the machine's cores)")
       ->check(CLI::Range(0, 256));
+  cmd->add_option("--starts", o->starts,
+                  "Run each scenario from this many starts: its own, then ones moved by up to 1 cm "
+                  "and turned by up to 2 degrees (the same for every scenario and controller)")
+      ->check(CLI::Range(1, 100))
+      ->capture_default_str();
   cmd->add_option("--out", o->out, "Folder for results.json, results.csv and the SVG chart")
       ->capture_default_str();
   cmd->add_flag("--quiet", o->quiet, "Print nothing but errors");

@@ -63,5 +63,6 @@ legs:
 
 # How the controller walks it (docs/robot-format.md, walking): a 7 cm stroke, and the balances
 # may move a foot at 0.1 m/s. Smooth ground 6.4 cm/s (4.3 with the defaults, 6 cm and
-# 0.05 m/s); on the course's 47 set-ups 47 goals, 26 % sooner in all, against 46.
+# 0.05 m/s); on the course's 47 set-ups 47 goals, 26 % sooner in all, against 46 (from three
+# starts, bench --starts 3: 134 of 141 either way, 32 % sooner).
 walking: {stroke: 0.07, max_foot_speed: 0.1}

@@ -217,7 +217,7 @@ INSTANTIATE_TEST_SUITE_P(RobotsAndPlacements, WallAhead,
 // left that fails its trial (the leg, pressed down while its neighbours step, reaches its
 // lowest position: a shin resting on the edge), and the repeated failures make the robot walk
 // back. It does not fall, its centre never passes the edge, and it ends turned away by more
-// than 60 degrees (105 when written; with the edge at 0.30 and 0.40 m it turns 41 and 45, and
+// than 60 degrees (105 when written; with the edge at 0.30 and 0.40 m it turns 92 and 45, and
 // at 0.45 m it falls; genghis2 falls at all four: see docs/walking-experiments.md). A foothold
 // found that deep is believed only on its tenth loaded reading in a row: with two, a foot
 // hanging down the face read its own accelerations as load and the robot fell at 8.9 s.

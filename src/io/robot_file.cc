@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "input_file.h"
+#include "number_range.h"
 #include "terrapod/io/input_error.h"
 #include "terrapod/model/leg_kinematics.h"
 #include "yaml_reader.h"
@@ -37,28 +38,11 @@ std::string Count(std::size_t n, const std::string& thing) {
   return std::to_string(n) + " " + thing + (n == 1 ? "" : "s");
 }
 
-std::string FormatNumber(double value) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%g", value);
-  return text;
-}
-
 // scalar checks
 
 double Positive(const YamlReader& value, const std::string& unit) {
   double v = value.AsDouble();
   if (!(v > 0.0)) value.Fail("a number > 0 (" + unit + ")");
-  return v;
-}
-
-// a number in (lo, hi], or in [lo, hi] if closed_lo
-double InRange(const YamlReader& value, double lo, double hi, const std::string& unit,
-               bool closed_lo = false) {
-  double v = value.AsDouble();
-  if (!((closed_lo ? v >= lo : v > lo) && v <= hi)) {
-    value.Fail(std::string("a number in ") + (closed_lo ? "[" : "(") + FormatNumber(lo) + ", " +
-               FormatNumber(hi) + "] (" + unit + ")");
-  }
   return v;
 }
 
@@ -88,14 +72,16 @@ Inertial ReadInertial(const YamlReader& part) {
   return inertial;
 }
 
-// the controller's defaults for this robot, within the ranges a scenario's keys accept (a
-// stroke of 0 would make a robot that never walks)
+// the controller's defaults for this robot, within the ranges a scenario's keys accept, but a
+// stroke not 0 (a robot that would never walk)
 WalkingDefaults ReadWalking(const YamlReader& walking) {
   walking.ExpectKeys({"stroke", "max_foot_speed"});
+  Range stroke = kStroke;
+  stroke.open_lo = true;
   WalkingDefaults defaults;
-  if (walking["stroke"].present()) defaults.stroke = InRange(walking["stroke"], 0.0, 0.5, "m");
+  if (walking["stroke"].present()) defaults.stroke = Checked(walking["stroke"], stroke, "m");
   if (walking["max_foot_speed"].present()) {
-    defaults.max_foot_speed = InRange(walking["max_foot_speed"], 0.005, 1.0, "m/s", true);
+    defaults.max_foot_speed = Checked(walking["max_foot_speed"], kMaxFootSpeed, "m/s");
   }
   return defaults;
 }

@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "input_file.h"
+#include "number_range.h"
 #include "terrapod/io/input_error.h"
 #include "terrapod/io/robot_file.h"
 #include "yaml_reader.h"
@@ -23,40 +24,11 @@ namespace {
 using Type = TerrainFeature::Type;
 
 constexpr double kRadPerDeg = std::numbers::pi / 180.0;
-constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kMultipleTolerance = 1e-9;  // s, control_period against a whole multiple
 constexpr int kMaxStairs = 100;
 constexpr int kTypeCount = static_cast<int>(Type::kSoft) + 1;
 
-std::string FormatNumber(double value) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%g", value);
-  return text;
-}
-
-// ranges: the allowed values of one number, each end closed unless marked open
-
-struct Range {
-  double lo = -kInf;
-  double hi = kInf;
-  bool open_lo = false;
-  bool open_hi = false;
-  bool nonzero = false;
-
-  bool Contains(double v) const {
-    return (open_lo ? v > lo : v >= lo) && (open_hi ? v < hi : v <= hi) && !(nonzero && v == 0.0);
-  }
-  std::string Text(const std::string& unit) const {
-    std::string text = nonzero ? "a non-zero number " : "a number ";
-    if (hi == kInf) {
-      text += (open_lo ? "> " : ">= ") + FormatNumber(lo);
-    } else {
-      text += std::string("in ") + (open_lo ? "(" : "[") + FormatNumber(lo) + ", " +
-              FormatNumber(hi) + (open_hi ? ")" : "]");
-    }
-    return unit.empty() ? text : text + " (" + unit + ")";
-  }
-};
+// ranges (number_range.h)
 
 constexpr Range kDuration{.lo = 0, .hi = 3600, .open_lo = true};
 constexpr Range kTime{.lo = 0};
@@ -79,8 +51,6 @@ constexpr Range kCell{.lo = 0.005, .hi = 1};
 constexpr Range kRise{.lo = -0.5, .hi = 0.5, .nonzero = true};
 constexpr Range kRun{.lo = 0, .hi = 2, .open_lo = true};
 constexpr Range kSink{.lo = 0, .hi = 0.5, .open_lo = true};
-constexpr Range kStroke{.lo = 0, .hi = 0.5};
-constexpr Range kMaxFootSpeed{.lo = 0.005, .hi = 1.0};         // m/s
 constexpr Range kBalanceRate{.lo = 0.1, .hi = 100.0};          // 1/s
 constexpr Range kLegSpeed{.lo = 0, .hi = 2, .open_lo = true};  // m/s
 constexpr Range kSupportFraction{.lo = 0, .hi = 1, .open_lo = true};
@@ -96,19 +66,6 @@ constexpr Range kStepLift{.lo = 0, .hi = 0.3, .open_lo = true};
 constexpr Range kPeriod{.lo = 0.05, .hi = 60};
 constexpr Range kDuty{.lo = 0.5, .hi = 1, .open_hi = true};
 constexpr int kMaxDifficulty = 5;
-
-double Checked(const YamlReader& value, const Range& range, const std::string& unit) {
-  const double v = value.AsDouble();
-  if (!range.Contains(v)) value.Fail(range.Text(unit));
-  return v;
-}
-
-// An optional number: `fallback` when the key is absent or empty.
-double Checked(const YamlReader& map, std::string_view key, const Range& range,
-               const std::string& unit, double fallback) {
-  const YamlReader value = map[key];
-  return value.present() ? Checked(value, range, unit) : fallback;
-}
 
 // An optional whole number in [lo, hi]: `fallback` when the key is absent or empty.
 int CheckedInt(const YamlReader& map, std::string_view key, int lo, int hi, int fallback) {

@@ -234,19 +234,25 @@ TEST(Driving, AtACliffHexapod3sFootholdSearchesAloneDetectItAndItDoesNotFall) {
 
 // A cliff ahead, with the range sensors both robots have: the down-looking ones see the void
 // about a body height ahead of the front face, before any foot is over the edge; the robot
-// walks back, turns about 90 degrees and walks on along the edge. Neither robot falls, the
-// body's front never passes the edge, and each ends turned away by more than 60 degrees; at
-// the shipped placement (0.35 m) and two others.
+// walks back, turns away and walks on. Neither robot falls, the body's front never passes the
+// edge, and each ends turned away by more than 90 degrees, so that it walks away from the
+// edge; at the shipped placement (0.35 m) and two others. The run lasts 200 s, not the
+// scenario's 90: turned only 90 degrees, genghis2 walked along the edge, drifted into it and
+// fell after 135 to 175 s, though never within 90 s.
 class CliffAhead : public ::testing::TestWithParam<std::tuple<std::string, double>> {};
 
 TEST_P(CliffAhead, TheRangeSensorsSeeItTheRobotTurnsAwayAndNeverFalls) {
   const auto& [robot, edge] = GetParam();
-  const DrivingRun run = RunDrivingWithFeatureAt("driving/cliff-" + robot, edge);
+  Scenario scenario = LoadShippedScenario("driving/cliff-" + robot);
+  scenario.terrain.at(0).x = edge;
+  scenario.duration = 200.0;
+  const DrivingRun run = RunDriving(scenario);
+  ::testing::Test::RecordProperty("front_most_cm", std::to_string(run.front_most * 100));
   const double half_length = LoadRobotFile(ResolveRobotPath(robot)).body.size.x() / 2;  // shipped
   EXPECT_FALSE(run.result.metrics.fell);
   EXPECT_GE(run.last.drops, 1);
   EXPECT_LT(run.front_most + half_length, edge);
-  EXPECT_GT(std::abs(run.result.metrics.yaw_change), 60.0 * M_PI / 180);
+  EXPECT_GT(std::abs(run.result.metrics.yaw_change), 90.0 * M_PI / 180);
 }
 
 INSTANTIATE_TEST_SUITE_P(RobotsAndEdges, CliffAhead,

@@ -19,9 +19,12 @@
 //             ground it found gave way): a cliff or ground that does not bear weight; or, on a
 //             robot with down-looking range sensors (beyond the paper), one of them sees the
 //             ground ahead deeper below the feet than cliff_drop, beyond the legs' reach. Walk back
-//             a distance, then turn about 90 degrees away from the side of the failing leg,
+//             a distance, then turn away from the side of the failing leg by cliff_turn,
 //             still backing (one side strokes back, the other holds: no foot steps toward the
-//             edge), both counted by odometry, then cruise again.
+//             edge), both counted by odometry, then cruise again. The paper turns about 90
+//             degrees; the robot then walks along the edge, and any drift of its heading
+//             toward it takes it over (the edge is beside it, where neither the range sensors
+//             nor the leading legs look), so the turn goes on until it walks away from the edge.
 #pragma once
 
 #include <array>
@@ -45,7 +48,12 @@ struct DriveConfig {
   double cliff_window = 60.0;         // s: ... within this long of each other
   double cliff_back_distance = 0.10;  // m walked back from a cliff before turning ...
   double cliff_back_time = 30.0;      // s: ... or this long, if the odometry says less
-  double cliff_turn = 1.5708;         // rad turned after walking back
+  // rad turned after walking back, as the odometry counts it: 2.4 (137 degrees) leaves
+  // genghis2 95 to 110 degrees from where it faced (its feet slip as it turns, and the
+  // odometry counts what the balances did), the 3-joint robots 131 to 138. After 1.57 (90)
+  // genghis2 fell off the edge beside it within 200 s at all three placements tried, octopod3
+  // at one of three.
+  double cliff_turn = 2.4;
   double cliff_turn_timeout = 40.0;   // s: give up a turn, at a cliff or off a wall (a leg
                                       // stuck, the odometry lost)
   // A drop seen ahead (unless drop_sensing is off): ground more than cliff_drop (m) below the

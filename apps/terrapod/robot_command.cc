@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <string>
 
 #include "subcommands.h"
@@ -9,6 +10,7 @@
 #include "terrapod/model/reach.h"
 #include "terrapod/movement/movement_level.h"
 #include "terrapod/posture/balances.h"
+#include "terrapod/terrain/terrain_config.h"
 
 namespace terrapod::cli {
 
@@ -57,11 +59,20 @@ void AddRobotCommand(CLI::App& app) {
     }
     std::printf("\n");
     // how the controller walks it: the robot file's walking defaults, or the controller's own
-    const double stroke = robot.walking.stroke.value_or(MovementConfig{}.stroke);
-    const double foot_speed = robot.walking.max_foot_speed.value_or(BalanceConfig{}.max_foot_speed);
-    std::printf("walking: stroke %.1f cm%s, balances' foot speed up to %.2f m/s%s\n", 100 * stroke,
-                robot.walking.stroke ? " (robot file)" : "", foot_speed,
-                robot.walking.max_foot_speed ? " (robot file)" : "");
+    const WalkingDefaults& w = robot.walking;
+    const auto from = [](const std::optional<double>& v) { return v ? " (robot file)" : ""; };
+    std::printf(
+        "walking: stroke %.1f cm%s, balances' foot speed up to %.2f m/s%s, steps at %.2f m/s%s",
+        100 * w.stroke.value_or(MovementConfig{}.stroke), from(w.stroke),
+        w.max_foot_speed.value_or(BalanceConfig{}.max_foot_speed), from(w.max_foot_speed),
+        w.step_speed.value_or(MovementConfig{}.step_speed), from(w.step_speed));
+    if (robot.sensors.load_valid_only_when_still && !robot.sensors.foot_contacts) {
+      // only a robot that pauses for each load reading has a paused descent
+      std::printf(", coming down at %.3f m/s between load readings%s",
+                  w.paused_step_descent_speed.value_or(TerrainConfig{}.paused_step_descent_speed),
+                  from(w.paused_step_descent_speed));
+    }
+    std::printf("\n");
   });
 }
 

@@ -75,14 +75,18 @@ Inertial ReadInertial(const YamlReader& part) {
 // the controller's defaults for this robot, within the ranges a scenario's keys accept, but a
 // stroke not 0 (a robot that would never walk)
 WalkingDefaults ReadWalking(const YamlReader& walking) {
-  walking.ExpectKeys({"stroke", "max_foot_speed"});
+  walking.ExpectKeys({"stroke", "max_foot_speed", "step_speed", "paused_step_descent_speed"});
   Range stroke = kStroke;
   stroke.open_lo = true;
+  const auto optional = [&walking](const char* key, const Range& range, const char* unit) {
+    const YamlReader value = walking[key];
+    return value.present() ? std::optional<double>(Checked(value, range, unit)) : std::nullopt;
+  };
   WalkingDefaults defaults;
-  if (walking["stroke"].present()) defaults.stroke = Checked(walking["stroke"], stroke, "m");
-  if (walking["max_foot_speed"].present()) {
-    defaults.max_foot_speed = Checked(walking["max_foot_speed"], kMaxFootSpeed, "m/s");
-  }
+  defaults.stroke = optional("stroke", stroke, "m");
+  defaults.max_foot_speed = optional("max_foot_speed", kMaxFootSpeed, "m/s");
+  defaults.step_speed = optional("step_speed", kLegSpeed, "m/s");
+  defaults.paused_step_descent_speed = optional("paused_step_descent_speed", kLegSpeed, "m/s");
   return defaults;
 }
 

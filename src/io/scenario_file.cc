@@ -51,8 +51,7 @@ constexpr Range kCell{.lo = 0.005, .hi = 1};
 constexpr Range kRise{.lo = -0.5, .hi = 0.5, .nonzero = true};
 constexpr Range kRun{.lo = 0, .hi = 2, .open_lo = true};
 constexpr Range kSink{.lo = 0, .hi = 0.5, .open_lo = true};
-constexpr Range kBalanceRate{.lo = 0.1, .hi = 100.0};          // 1/s
-constexpr Range kLegSpeed{.lo = 0, .hi = 2, .open_lo = true};  // m/s
+constexpr Range kBalanceRate{.lo = 0.1, .hi = 100.0};  // 1/s
 constexpr Range kSupportFraction{.lo = 0, .hi = 1, .open_lo = true};
 constexpr Range kSearchStep{.lo = 0, .hi = 0.2, .open_lo = true};
 constexpr Range kExtremeDescent{.lo = 0, .hi = 0.2};
@@ -344,14 +343,22 @@ BalanceConfig ReadPostureLevel(const YamlReader& map, BalanceConfig config) {
   return config;
 }
 
+void ApplyWalkingDefaults(const WalkingDefaults& walking, Scenario& scenario) {
+  if (walking.stroke) scenario.movement.stroke = *walking.stroke;
+  if (walking.step_speed) scenario.movement.step_speed = *walking.step_speed;
+  if (walking.max_foot_speed) scenario.posture_level.max_foot_speed = *walking.max_foot_speed;
+  if (walking.paused_step_descent_speed) {
+    scenario.terrain_level.paused_step_descent_speed = *walking.paused_step_descent_speed;
+  }
+}
+
 // which terrain mechanisms run, the slope mode, and the numbers most worth varying
-TerrainConfig ReadTerrainLevel(const YamlReader& map) {
+TerrainConfig ReadTerrainLevel(const YamlReader& map, TerrainConfig config) {
   map.ExpectKeys({"ground_accommodation", "foothold_search", "leg_collision_avoidance",
                   "slope_adaptation", "slope_mode", "obstacle_avoidance", "extreme_situations",
                   "support_fraction", "descent_speed", "search_step", "search_positions",
                   "extreme_descent", "collision_lag", "paused_step_descent_speed", "trial_depth",
                   "deep_foothold_readings"});
-  TerrainConfig config;
   config.support_fraction =
       Checked(map, "support_fraction", kSupportFraction, "", config.support_fraction);
   config.descent_speed = Checked(map, "descent_speed", kLegSpeed, "m/s", config.descent_speed);
@@ -561,11 +568,7 @@ Scenario ParseScenarioYaml(const std::string& text, const std::string& file_name
   scenario.name = name.AsString();
   if (scenario.name.empty()) name.Fail("a non-empty name");
   scenario.robot_file = ReadRobot(root["robot"], base_dir);
-  // the robot's own walking defaults first; the scenario's keys below override them
   const RobotModel robot = LoadRobotFile(scenario.robot_file);
-  const WalkingDefaults& walking = robot.walking;
-  if (walking.stroke) scenario.movement.stroke = *walking.stroke;
-  if (walking.max_foot_speed) scenario.posture_level.max_foot_speed = *walking.max_foot_speed;
   scenario.duration = Checked(root, "duration", kDuration, "s", scenario.duration);
   if (root["seed"].present()) scenario.seed = root["seed"].AsUnsigned();
 
@@ -577,6 +580,8 @@ Scenario ParseScenarioYaml(const std::string& text, const std::string& file_name
     scenario.start_yaw = start.OptionalDouble("yaw_deg").value_or(0.0) * kRadPerDeg;
   }
   if (root["levels"].present()) scenario.levels = ReadLevels(root["levels"]);
+  // the robot's own walking defaults, in a scenario that walks; its own keys below override them
+  if (scenario.levels.movement) ApplyWalkingDefaults(robot.walking, scenario);
   const YamlReader terrain = root["terrain"];
   if (terrain.present()) {
     for (const YamlReader& entry : terrain.AsList()) scenario.terrain.push_back(ReadFeature(entry));
@@ -589,7 +594,7 @@ Scenario ParseScenarioYaml(const std::string& text, const std::string& file_name
     scenario.posture_level = ReadPostureLevel(root["posture_level"], scenario.posture_level);
   }
   if (root["terrain_level"].present()) {
-    scenario.terrain_level = ReadTerrainLevel(root["terrain_level"]);
+    scenario.terrain_level = ReadTerrainLevel(root["terrain_level"], scenario.terrain_level);
   }
   if (root["drive_level"].present()) scenario.drive_level = ReadDriveLevel(root["drive_level"]);
   if (root["leg_moves"].present()) {

@@ -286,10 +286,12 @@ TEST(ScenarioFile, TheTerrainLevelAndMovementNumbersAreRead) {
   EXPECT_TRUE(plain.movement.latch_support);
 }
 
-// A robot file's walking defaults (octopod3 has them) are the scenario's unless the scenario
-// sets its own; a robot without them (genghis2) keeps the controller's defaults.
-TEST(ScenarioFile, TheRobotsWalkingDefaultsApplyUnlessTheScenarioSetsItsOwn) {
-  const std::string octopod = "name: t\nrobot: octopod3\n";
+// A robot file's walking defaults (octopod3 and genghis2 have them) are a walking scenario's
+// unless it sets its own; a scenario that does not walk (the movement level off), and a robot
+// without them (genghis2-contacts), keep the controller's defaults.
+TEST(ScenarioFile, TheRobotsWalkingDefaultsApplyWhenItWalksUnlessTheScenarioSetsItsOwn) {
+  const std::string walks = "levels: {posture: true, terrain: true, movement: true}\n";
+  const std::string octopod = "name: t\nrobot: octopod3\n" + walks;
   const Scenario plain = Parse(octopod);
   EXPECT_EQ(plain.movement.stroke, 0.07);
   EXPECT_EQ(plain.posture_level.max_foot_speed, 0.2);
@@ -297,9 +299,20 @@ TEST(ScenarioFile, TheRobotsWalkingDefaultsApplyUnlessTheScenarioSetsItsOwn) {
   EXPECT_EQ(own.movement.stroke, 0.05);
   EXPECT_EQ(own.posture_level.max_foot_speed, 0.2);  // not set there: the robot's
   EXPECT_EQ(own.posture_level.rate[0], 4.0);
-  const Scenario genghis = Parse(kMinimal);
-  EXPECT_EQ(genghis.movement.stroke, MovementConfig().stroke);
-  EXPECT_EQ(genghis.posture_level.max_foot_speed, BalanceConfig().max_foot_speed);
+  const Scenario standing = Parse("name: t\nrobot: octopod3\nlevels: {terrain: true}\n");
+  EXPECT_EQ(standing.movement.stroke, MovementConfig().stroke);
+  EXPECT_EQ(standing.posture_level.max_foot_speed, BalanceConfig().max_foot_speed);
+  const Scenario genghis = Parse("name: t\nrobot: genghis2\n" + walks);
+  EXPECT_EQ(genghis.movement.step_speed, 0.15);
+  EXPECT_EQ(genghis.terrain_level.paused_step_descent_speed, 0.15);
+  const Scenario own_descent =
+      Parse("name: t\nrobot: genghis2\n" + walks + "terrain_level: {search_step: 0.03}\n");
+  EXPECT_EQ(own_descent.terrain_level.paused_step_descent_speed, 0.15);  // the robot's, still
+  EXPECT_EQ(own_descent.terrain_level.search_step, 0.03);
+  const Scenario switches = Parse("name: t\nrobot: genghis2-contacts\n" + walks);
+  EXPECT_EQ(switches.movement.stroke, MovementConfig().stroke);
+  EXPECT_EQ(switches.movement.step_speed, MovementConfig().step_speed);
+  EXPECT_EQ(switches.posture_level.max_foot_speed, BalanceConfig().max_foot_speed);
 }
 
 TEST(ScenarioFileRejects, TerrainLevelAndMovementNumbersOutOfRange) {

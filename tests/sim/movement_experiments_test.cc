@@ -135,6 +135,16 @@ TEST_P(TurnsOnTheSpot, LeftWithoutWandering) {
 INSTANTIATE_TEST_SUITE_P(Robots, TurnsOnTheSpot,
                          ::testing::Values("genghis2", "hexapod3", "octopod3"), ParamName());
 
+// The paper's own robot, load sensing only, with its robot file's walking defaults: near the
+// paper's 8 degrees per second (7.7 when written, 7.95 on average from 8 starts; 5.7 with the
+// controller's defaults), with no Rule 1 tick (TurnsOnTheSpot).
+TEST(TurnsOnTheSpotGenghis2, NearlyAsFastAsThePapersRobot) {
+  const RunResult r = RunScenario(LoadShippedScenario("walking/turn-on-spot-genghis2"));
+  RecordProperty("yaw_rate_deg_s", std::to_string((r.metrics.mean_yaw_rate * 57.2958)));
+  EXPECT_FALSE(r.metrics.fell);
+  EXPECT_GE((r.metrics.mean_yaw_rate * 57.2958), 7.0);
+}
+
 // A driving scenario's run: its result, the farthest the body got from the start along x, the
 // driving module's state at the end, and the x of the scenario's first terrain feature.
 struct DrivingRun {

@@ -78,14 +78,16 @@ TEST(WalksOnFlatGroundOctopod3, KeepsRuleOneByTheGroundTruthAndWalksFasterThanTh
   EXPECT_GT(r.metrics.mean_speed, 0.05);
 }
 
-// genghis2 with load sensing only: its steps come down at 0.065 m/s between the pauses its load
-// readings need (the paper's 0.05 gave 1.41 cm/s; 2.05 when written; the paper's robot 5).
+// genghis2 with load sensing only, with its robot file's walking defaults: its steps come down
+// at 0.15 m/s between the pauses its load readings need, and the balances move the feet at up
+// to 0.12 m/s (2.74 cm/s when written; 2.07 with the controller's defaults, 1.41 with the
+// paper's descent; the paper's robot 5).
 TEST(WalksOnFlatGroundGenghis2,
-     KeepsRuleOneByTheGroundTruthAndWalksAtLeastOnePointEightCentimetresASecond) {
+     KeepsRuleOneByTheGroundTruthAndWalksAtLeastTwoAndAHalfCentimetresASecond) {
   const RunResult r = RunScenario(LoadShippedScenario("walking/flat-genghis2"));
   ExpectRuleOneAndSupportKept(r, 0.015);
   RecordProperty("mean_speed_cm_s", std::to_string(r.metrics.mean_speed * 100));
-  EXPECT_GT(r.metrics.mean_speed, 0.018);
+  EXPECT_GT(r.metrics.mean_speed, 0.025);
 }
 
 // Four legs: the stricter rule. Never two legs stepping at once (lifted, swinging forward or

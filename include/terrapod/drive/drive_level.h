@@ -54,8 +54,8 @@ struct DriveConfig {
   // genghis2 fell off the edge beside it within 200 s at all three placements tried, octopod3
   // at one of three.
   double cliff_turn = 2.4;
-  double cliff_turn_timeout = 40.0;   // s: give up a turn, at a cliff or off a wall (a leg
-                                      // stuck, the odometry lost)
+  double cliff_turn_timeout = 40.0;  // s: give up a turn, at a cliff or off a wall (a leg
+                                     // stuck, the odometry lost)
   // A drop seen ahead (unless drop_sensing is off): ground more than cliff_drop (m) below the
   // lowest supporting foot where a down-looking range sensor looks (nothing within its reach
   // counts as a drop), for drop_confirm (s) in a row while walking forward, is a cliff; the

@@ -91,9 +91,14 @@ struct SensorSuite {
 // How the controller should walk this robot, where its file says (its `walking` section): the
 // defaults of a scenario for it, which the scenario's own movement and posture_level keys
 // override. Unset: the controller's defaults (MovementConfig, BalanceConfig).
+// How the controller walks this robot, where it should not use its own defaults: applied to
+// scenarios that walk (the movement level on); a scenario's own keys override them.
 struct WalkingDefaults {
   std::optional<double> stroke;          // m, the stroke at full speed
   std::optional<double> max_foot_speed;  // m/s, how fast the balances may move a foot
+  std::optional<double> step_speed;      // m/s, how fast a stepping foot is lifted and carried
+  // m/s, a step's descent between load readings, on a robot that pauses for each
+  std::optional<double> paused_step_descent_speed;
 };
 
 struct RobotModel {

@@ -24,7 +24,7 @@
 //             edge), both counted by odometry, then cruise again. The paper turns about 90
 //             degrees; the robot then walks along the edge, and any drift of its heading
 //             toward it takes it over (the edge is beside it, where neither the range sensors
-//             nor the leading legs look), so the turn goes on until it walks away from the edge.
+//             nor the leading legs look), so it turns farther, to walk away from the edge.
 #pragma once
 
 #include <array>

@@ -89,10 +89,9 @@ struct SensorSuite {
 };
 
 // How the controller should walk this robot, where its file says (its `walking` section): the
-// defaults of a scenario for it, which the scenario's own movement and posture_level keys
-// override. Unset: the controller's defaults (MovementConfig, BalanceConfig).
-// How the controller walks this robot, where it should not use its own defaults: applied to
-// scenarios that walk (the movement level on); a scenario's own keys override them.
+// defaults of a scenario that walks it (the movement level on), which the scenario's own
+// movement, posture_level and terrain_level keys override. Unset: the controller's defaults
+// (MovementConfig, BalanceConfig, TerrainConfig).
 struct WalkingDefaults {
   std::optional<double> stroke;          // m, the stroke at full speed
   std::optional<double> max_foot_speed;  // m/s, how fast the balances may move a foot

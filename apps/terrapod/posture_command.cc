@@ -36,11 +36,10 @@ void Run(const PostureOptions& o) {
   const std::string path = ResolveRobotPath(o.robot);
   if (!(o.perturbation >= 0.0 && o.perturbation <= 1.0)) {
     throw InputError("command line", "--perturbation", "a fraction in [0, 1]",
-                     std::to_string(o.perturbation));
+                     AsTyped(o.perturbation));
   }
   if (!(o.duration > 0.0 && o.duration <= 600.0)) {
-    throw InputError("command line", "--duration", "seconds in (0, 600]",
-                     std::to_string(o.duration));
+    throw InputError("command line", "--duration", "seconds in (0, 600]", AsTyped(o.duration));
   }
   const RobotModel robot = LoadRobotFile(path);
   const Balances balances(robot, BalanceConfig{});

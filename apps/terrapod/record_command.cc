@@ -68,7 +68,7 @@ void Record(const RecordCommandOptions& o) {
   Scenario scenario = LoadScenarioFile(ResolveScenarioPath(o.scenario));
   if (o.duration) {
     if (!(*o.duration > 0)) {
-      throw InputError("--duration", "", "seconds > 0", std::to_string(*o.duration));
+      throw InputError("--duration", "", "seconds > 0", AsTyped(*o.duration));
     }
     scenario.duration = std::min(scenario.duration, *o.duration);
   }

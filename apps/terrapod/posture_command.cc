@@ -36,10 +36,10 @@ void Run(const PostureOptions& o) {
   const std::string path = ResolveRobotPath(o.robot);
   if (!(o.perturbation >= 0.0 && o.perturbation <= 1.0)) {
     throw InputError("command line", "--perturbation", "a fraction in [0, 1]",
-                     AsTyped(o.perturbation));
+                     FormatNumber(o.perturbation));
   }
   if (!(o.duration > 0.0 && o.duration <= 600.0)) {
-    throw InputError("command line", "--duration", "seconds in (0, 600]", AsTyped(o.duration));
+    throw InputError("command line", "--duration", "seconds in (0, 600]", FormatNumber(o.duration));
   }
   const RobotModel robot = LoadRobotFile(path);
   const Balances balances(robot, BalanceConfig{});

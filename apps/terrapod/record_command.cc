@@ -68,7 +68,7 @@ void Record(const RecordCommandOptions& o) {
   Scenario scenario = LoadScenarioFile(ResolveScenarioPath(o.scenario));
   if (o.duration) {
     if (!(*o.duration > 0)) {
-      throw InputError("--duration", "", "seconds > 0", AsTyped(*o.duration));
+      throw InputError("--duration", "", "seconds > 0", FormatNumber(*o.duration));
     }
     scenario.duration = std::min(scenario.duration, *o.duration);
   }

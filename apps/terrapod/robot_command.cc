@@ -66,8 +66,7 @@ void AddRobotCommand(CLI::App& app) {
         100 * w.stroke.value_or(MovementConfig{}.stroke), from(w.stroke),
         w.max_foot_speed.value_or(BalanceConfig{}.max_foot_speed), from(w.max_foot_speed),
         w.step_speed.value_or(MovementConfig{}.step_speed), from(w.step_speed));
-    if (robot.sensors.load_valid_only_when_still && !robot.sensors.foot_contacts) {
-      // only a robot that pauses for each load reading has a paused descent
+    if (robot.sensors.PausesForLoadReadings()) {  // only such a robot has a paused descent
       std::printf(", coming down at %.3f m/s between load readings%s",
                   w.paused_step_descent_speed.value_or(TerrainConfig{}.paused_step_descent_speed),
                   from(w.paused_step_descent_speed));

@@ -3,7 +3,6 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
-#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -20,12 +19,5 @@ void AddRecordCommand(CLI::App& app);
 
 // The command line as main() received it (`record` runs itself again under xvfb-run with it).
 const std::vector<std::string>& CommandLine();
-
-// A number as a user typed it, for an error message: 20, not 20.000000.
-inline std::string AsTyped(double value) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%g", value);
-  return text;
-}
 
 }  // namespace terrapod::cli

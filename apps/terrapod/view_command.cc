@@ -28,10 +28,10 @@ void View(const ViewOptions& o) {
     throw InputError("--size", "", "width and height in [64, 8192]", o.size);
   }
   if (!(o.speed >= 1.0 / 16 && o.speed <= 16)) {
-    throw InputError("--speed", "", "a simulation speed in [1/16, 16]", AsTyped(o.speed));
+    throw InputError("--speed", "", "a simulation speed in [1/16, 16]", FormatNumber(o.speed));
   }
   if (o.quit_after && !(*o.quit_after > 0)) {
-    throw InputError("--quit-after", "", "seconds > 0", AsTyped(*o.quit_after));
+    throw InputError("--quit-after", "", "seconds > 0", FormatNumber(*o.quit_after));
   }
   v.sim_speed = o.speed;
   v.quit_after = o.quit_after;

@@ -1,5 +1,7 @@
 #include "terrapod/io/input_error.h"
 
+#include <cstdio>
+
 namespace terrapod {
 
 namespace {
@@ -18,5 +20,11 @@ InputError::InputError(const std::string& file, const std::string& field,
     : std::runtime_error(FieldMessage(file, field, expected, got)) {}
 
 InputError::InputError(const std::string& message) : std::runtime_error(message) {}
+
+std::string FormatNumber(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", value);
+  return text;
+}
 
 }  // namespace terrapod

@@ -4,20 +4,14 @@
 // stand for accept.
 #pragma once
 
-#include <cstdio>
 #include <limits>
 #include <string>
 #include <string_view>
 
+#include "terrapod/io/input_error.h"
 #include "yaml_reader.h"
 
 namespace terrapod {
-
-inline std::string FormatNumber(double value) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%g", value);
-  return text;
-}
 
 // the allowed values of one number, each end closed unless marked open
 struct Range {

@@ -18,7 +18,7 @@ TerrainLevel::TerrainLevel(const RobotModel& robot, const TerrainConfig& config)
     : robot_(robot), config_(config) {
   for (int i = 0; i < robot.leg_count; ++i) levers_[i] = LeversAtReference(robot.legs[i]);
   support_threshold_ = config.support_fraction * robot.TotalMass() * 9.81 / robot.leg_count;
-  paused_descent_ = robot.sensors.load_valid_only_when_still && !robot.sensors.foot_contacts;
+  paused_descent_ = robot.sensors.PausesForLoadReadings();
 }
 
 Vec6 TerrainLevel::Step(const SensorFrame& frame, double dt, PostureCommand& command,

@@ -21,4 +21,7 @@ class InputError : public std::runtime_error {
   explicit InputError(const std::string& message);
 };
 
+// A number as it would be typed, for a message: 20, not 20.000000.
+std::string FormatNumber(double value);
+
 }  // namespace terrapod

@@ -86,6 +86,10 @@ struct SensorSuite {
   double whisker_length = 0.10;  // m, reach of a whisker ahead of the body
   int range_sensors = 4;         // infrared range sensors (0 to 4), see docs/robot-format.md
   double range_max = 0.8;        // m
+
+  // A foot's support can be read only between moves (loads valid only while still, and no
+  // foot switch): a descending foot must pause for each reading.
+  bool PausesForLoadReadings() const { return load_valid_only_when_still && !foot_contacts; }
 };
 
 // How the controller should walk this robot, where its file says (its `walking` section): the

@@ -133,7 +133,7 @@ std::string RunsCsv(const std::vector<BenchRun>& runs) {
   std::string text =
       "file,family,difficulty,robot,controller,seed,outcome,success,fell,stuck,goal_time_s,"
       "sim_time_s,distance_m,mean_speed_m_s,mean_speed_bl_s,min_stability_margin_m,"
-      "rule1_violations,joint_limit_hits,start\n";
+      "rule1_violations,rule1_commanded_violations,joint_limit_hits,start\n";
   for (const BenchRun& run : runs) {
     const RunMetrics& m = run.result.metrics;
     const BenchCase& c = run.bench_case;
@@ -147,8 +147,9 @@ std::string RunsCsv(const std::vector<BenchRun>& runs) {
             (m.min_stability_margin && std::isfinite(*m.min_stability_margin)
                  ? Format("%.5f", *m.min_stability_margin)
                  : "") +
-            "," + std::to_string(m.rule1_violations) + "," + std::to_string(m.joint_limit_hits) +
-            "," + std::to_string(c.start) + "\n";
+            "," + std::to_string(m.rule1_violations) + "," +
+            std::to_string(m.rule1_commanded_violations) + "," +
+            std::to_string(m.joint_limit_hits) + "," + std::to_string(c.start) + "\n";
   }
   return text;
 }

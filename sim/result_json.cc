@@ -48,6 +48,7 @@ nlohmann::json ToJson(const RunResult& r) {
       {"foothold_failures", failures},
       {"skips", skips},
       {"rule1_violations", m.rule1_violations},
+      {"rule1_commanded_violations", m.rule1_commanded_violations},
       {"min_stability_margin", margin},
       {"all_feet_contact_time", OrNull(m.all_feet_contact_time)},
       {"settled_time", OrNull(m.settled_time)},

@@ -153,6 +153,14 @@ void MetricsRecorder::Record(const World& world, const ControllerState& state, d
       break;
     }
   }
+  for (int i = 0; released && i < robot.leg_count; ++i) {
+    const int next = robot.neighbour_ring[(i + 1) % robot.leg_count];
+    if (StepInTheAir(state.terrain.legs[robot.neighbour_ring[i]]) &&
+        StepInTheAir(state.terrain.legs[next])) {
+      ++metrics_.rule1_commanded_violations;
+      break;
+    }
+  }
   if (released) {
     const mjtNum* com = d->subtree_com + 3 * world.torso_body();
     const double margin = StabilityMargin(support, Vec2(com[0], com[1]));

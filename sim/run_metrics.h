@@ -29,6 +29,10 @@ struct RunMetrics {
   std::array<int, kMaxLegs> skips{};              // skipping manoeuvres over obstacles
   int leg_count = 0;
   int rule1_violations = 0;
+  // ticks in which two ring neighbours were both in the air for a step as the controller
+  // commanded it (StepInTheAir): the token ring forbids it, so anything but 0 is a gait bug.
+  // rule1_violations is what the ground felt: a supporting foot off the ground counts there.
+  int rule1_commanded_violations = 0;
   std::optional<double> min_stability_margin;
   std::optional<double> all_feet_contact_time;
   // when the robot had settled after its release: every foot down for kSettleTime together

@@ -41,6 +41,7 @@ class FixedTripodController final : public ScenarioController {
     for (int i = 0; i < targets.leg_count; ++i) {
       view_.phase[i] = s.transfer[i] ? LegPhase::kTransfer : LegPhase::kSupport;
       view_.supporting[i] = !s.transfer[i];
+      view_.terrain.legs[i].stepping = s.transfer[i];
       view_.steps[i] = s.steps[i];
       view_.command.q[i] = s.q[i];
       view_.command.feet.p_BF[i] = s.p_BF[i];

@@ -50,8 +50,8 @@ void PrintSummary(const sim::RunResult& r) {
   } else {
     std::printf("; no stability margin measured\n");
   }
-  std::printf("  Rule 1 violations %d ticks, joint-limit hits %d ticks\n", m.rule1_violations,
-              m.joint_limit_hits);
+  std::printf("  Rule 1 violations %d ticks (commanded: %d), joint-limit hits %d ticks\n",
+              m.rule1_violations, m.rule1_commanded_violations, m.joint_limit_hits);
   std::printf("  speed: %.0fx real time; controller %.2f us, physics step %.1f us (medians)\n",
               r.perf.realtime_factor, r.perf.controller_step_us_median,
               r.perf.physics_step_us_median);

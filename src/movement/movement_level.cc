@@ -137,7 +137,9 @@ void MovementLevel::Step(const DriveCommand& command, const Posture& feet, Movem
     if (!leg.stepping) continue;
     const bool under_way = leg.mode == LegTerrainMode::kShift || LooksForGround(leg);
     if (leg.mode != LegTerrainMode::kFailed && !(inverted && under_way)) continue;
+    if (AwaitsNeighbours(i, terrain)) continue;
     leg.searching = false;
+    leg.awaits_lift_back = false;
     const Vec3& r = leg.step_origin;
     const Vec3& p = feet.p_BF[i];
     // lifted clear of the ground it goes back onto: from the bottom of a search beyond an
@@ -229,6 +231,19 @@ void MovementLevel::Step(const DriveCommand& command, const Posture& feet, Movem
     on_ground[i] = false;
     if (one_at_a_time) break;
   }
+}
+
+// A leg whose foothold failed its trial, down on it still, is lifted back only once no ring
+// neighbour is in the air for a step: Rule 1 for the step taken back (the neighbours' steps in
+// the air are taken back at once). Of two neighbours both waiting so, the one earlier in the
+// numbering goes first, or each would wait for the other.
+bool MovementLevel::AwaitsNeighbours(int leg, const TerrainState& terrain) const noexcept {
+  if (!terrain.legs[leg].awaits_lift_back) return false;
+  for (int j : robot_.Neighbours(leg)) {
+    if (StepInTheAir(terrain.legs[j])) return true;
+    if (j < leg && terrain.legs[j].awaits_lift_back) return true;
+  }
+  return false;
 }
 
 bool MovementLevel::StartStep(int leg, const DriveCommand& command, const Posture& feet,

@@ -23,6 +23,7 @@ void OnFootholdFailed(LegTerrainState& leg, std::span<const int> neighbours,
   ++leg.foothold_failures;
   leg.mode = LegTerrainMode::kFailed;
   leg.stepping = true;  // the movement level undoes the step, onto its origin
+  leg.awaits_lift_back = true;
   for (int j : neighbours) {
     LegTerrainState& other = legs[j];
     if (!other.stepping || other.mode != LegTerrainMode::kShift) continue;

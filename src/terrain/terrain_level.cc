@@ -96,7 +96,10 @@ Vec6 TerrainLevel::Step(const SensorFrame& frame, double dt, PostureCommand& com
     if (supporting[i] && s.stepping && robot.Leads(i, p.x() >= s.step_origin.x() ? 1.0 : -1.0)) {
       BeginFootholdTrial(s, p, config_.trial_depth);
     }
-    if (supporting[i]) s.stepping = false;  // a step ends with the foot down
+    if (supporting[i]) {  // a step ends with the foot down
+      s.stepping = false;
+      s.awaits_lift_back = false;
+    }
   }
 
   if (config_.slope_adaptation) {

@@ -145,6 +145,57 @@ TEST(MovementLevel, NoStepBeginsWhileALegSearchesForAFoothold) {
   EXPECT_EQ(walk.neighbours_up_together, 0);
 }
 
+// A leg whose foothold failed its trial is lifted back only once no ring neighbour is in the air
+// for a step (Rule 1); a neighbour's step taken back in mid-air goes back at once; of two
+// neighbours both waiting, the earlier in the numbering goes first.
+TEST(MovementLevel, AFailedFootholdsLegIsLiftedBackOnlyOnceItsNeighboursAreDown) {
+  const RobotModel robot = testing::ShippedRobot("hexapod3");  // ring 1-3-5-6-4-2
+  const MovementLevel level(robot, MovementConfig{});
+  const Posture feet = ReferencePosture(robot);
+  constexpr DriveCommand kStill{.speed = 0.0, .turn = 0.0};  // no leg starts a step of its own
+  MovementState state = level.InitialState();
+  TerrainState terrain;
+  for (int i = 0; i < robot.leg_count; ++i) terrain.legs[i].support = Support::kLoaded;
+  const auto take_back = [&](int leg, bool failed_trial) {
+    terrain.legs[leg].mode = LegTerrainMode::kFailed;
+    terrain.legs[leg].stepping = true;
+    terrain.legs[leg].awaits_lift_back = failed_trial;
+    terrain.legs[leg].step_origin = feet.p_BF[leg] + Vec3(-0.03, 0.0, 0.02);
+  };
+  const auto land = [&](int leg) {
+    terrain.legs[leg].mode = LegTerrainMode::kSupport;
+    terrain.legs[leg].stepping = false;
+  };
+  take_back(0, true);                             // leg 1's foothold failed its trial
+  terrain.legs[2].mode = LegTerrainMode::kShift;  // leg 3, its neighbour, in the air
+  terrain.legs[2].stepping = true;
+  level.Step(kStill, feet, state, terrain);
+  EXPECT_EQ(terrain.legs[0].mode, LegTerrainMode::kFailed);  // waits
+  EXPECT_FALSE(StepInTheAir(terrain.legs[0]));
+  land(2);
+  level.Step(kStill, feet, state, terrain);
+  EXPECT_EQ(terrain.legs[0].mode, LegTerrainMode::kShift);  // lifted back
+  EXPECT_TRUE(StepInTheAir(terrain.legs[0]));
+
+  land(0);
+  take_back(2, false);  // leg 3's step, taken back in mid-air
+  take_back(4, true);   // leg 5, its other neighbour, down on a failed foothold
+  level.Step(kStill, feet, state, terrain);
+  EXPECT_EQ(terrain.legs[2].mode, LegTerrainMode::kShift);
+  EXPECT_EQ(terrain.legs[4].mode, LegTerrainMode::kFailed);
+
+  land(2);
+  land(4);
+  take_back(0, true);
+  take_back(2, true);  // legs 1 and 3, neighbours, both down on failed footholds
+  level.Step(kStill, feet, state, terrain);
+  EXPECT_EQ(terrain.legs[0].mode, LegTerrainMode::kShift);
+  EXPECT_EQ(terrain.legs[2].mode, LegTerrainMode::kFailed);
+  land(0);
+  level.Step(kStill, feet, state, terrain);
+  EXPECT_EQ(terrain.legs[2].mode, LegTerrainMode::kShift);
+}
+
 // On Genghis II a supporting leg's load cannot be read while the balances move its joints. With
 // the latch, a leg last read as loaded still counts as on the ground, and its neighbours step;
 // without it (the paper's robot) they wait for a fresh reading. A leg last read as unloaded, or

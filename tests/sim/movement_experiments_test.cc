@@ -189,7 +189,9 @@ auto PlacementName(const std::string& what) {
 // A wall ahead, the driving module on: both whiskers touch, the robot slows and backs off; a
 // single whisker turns it away (the stroke on the other side shortened). It does not climb
 // the wall (its centre stays 15 cm short of it, 0.20 m being half its length), does not fall,
-// and ends turned away by more than 30 degrees.
+// and ends turned away by more than 30 degrees. In every driving run the controller never
+// commands two ring neighbours into a step together (rule1_commanded_violations); feet that
+// lose the ground meanwhile (rule1_violations) are not asserted here.
 TEST(Driving, AtAWallTheWhiskersMakeGenghis2BackOffAndTurnAway) {
   const DrivingRun run = RunDriving("driving/wall-genghis2");
   const RunMetrics& m = run.result.metrics;
@@ -198,6 +200,7 @@ TEST(Driving, AtAWallTheWhiskersMakeGenghis2BackOffAndTurnAway) {
   EXPECT_GE(run.last.avoid_turns, 1);
   EXPECT_LT(run.front_most, run.feature_x - 0.15);
   EXPECT_GT(std::abs(m.yaw_change), 30.0 * M_PI / 180);
+  EXPECT_EQ(m.rule1_commanded_violations, 0);
 }
 
 // A wall ahead, for the six- and eight-legged robots at three placements: the whiskers turn it
@@ -215,6 +218,7 @@ TEST_P(WallAhead, TheWhiskersTurnTheRobotAway) {
   EXPECT_GE(run.last.avoid_turns + run.last.back_offs, 1);
   EXPECT_LT(run.front_most, wall - 0.15);
   EXPECT_GT(std::abs(run.result.metrics.yaw_change), 30.0 * M_PI / 180);
+  EXPECT_EQ(run.result.metrics.rule1_commanded_violations, 0);
 }
 
 INSTANTIATE_TEST_SUITE_P(RobotsAndPlacements, WallAhead,
@@ -240,6 +244,7 @@ TEST(Driving, AtACliffHexapod3sFootholdSearchesAloneDetectItAndItDoesNotFall) {
   EXPECT_EQ(run.last.drops, 0);
   EXPECT_LT(run.front_most, run.feature_x);
   EXPECT_GT(std::abs(run.result.metrics.yaw_change), 60.0 * M_PI / 180);
+  EXPECT_EQ(run.result.metrics.rule1_commanded_violations, 0);
 }
 
 // A cliff ahead, with the range sensors both robots have: the down-looking ones see the void
@@ -263,6 +268,7 @@ TEST_P(CliffAhead, TheRangeSensorsSeeItTheRobotTurnsAwayAndNeverFalls) {
   EXPECT_GE(run.last.drops, 1);
   EXPECT_LT(run.front_most + half_length, edge);
   EXPECT_GT(std::abs(run.result.metrics.yaw_change), 90.0 * M_PI / 180);
+  EXPECT_EQ(run.result.metrics.rule1_commanded_violations, 0);
 }
 
 INSTANTIATE_TEST_SUITE_P(RobotsAndEdges, CliffAhead,

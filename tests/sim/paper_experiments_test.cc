@@ -2,7 +2,9 @@
 // the emergent tripod gait and its resynchronisation after missed contact detections, rough
 // random ground, 10 cm steps up and down and a 7 cm obstacle under the left legs, for the paper's
 // genghis2, the six-legged hexapod3 and the eight-legged octopod3. What is not met yet (genghis2
-// on the steps and the obstacle) is in docs/walking-experiments.md.
+// on the steps and the obstacle) is in docs/walking-experiments.md. Every run keeps Rule 1 as
+// the controller commands it (no two ring neighbours stepping together); by the ground truth
+// (rule1_violations) supporting feet still lose the ground on terrain, which is not asserted.
 #include <gtest/gtest.h>
 
 #include <vector>
@@ -28,6 +30,7 @@ TEST_P(TripodGait, EmergesOnSmoothGroundAndResynchronisesAfterMissedContacts) {
     RecordProperty(TestNameOf(name) + "_tripod_fraction", std::to_string(fraction));
     EXPECT_FALSE(r.metrics.fell) << name;
     EXPECT_GE(fraction, 0.8) << name;
+    EXPECT_EQ(r.metrics.rule1_commanded_violations, 0) << name;
   }
 }
 
@@ -44,6 +47,7 @@ TEST_P(RoughGround, ReachesTheGoalWithoutFalling) {
   RecordProperty("goal_time_s", r.metrics.goal_time ? std::to_string(*r.metrics.goal_time) : "-");
   EXPECT_FALSE(r.metrics.fell);
   EXPECT_TRUE(r.metrics.goal_time.has_value());
+  EXPECT_EQ(r.metrics.rule1_commanded_violations, 0);
 }
 
 INSTANTIATE_TEST_SUITE_P(Seeds, RoughGround,
@@ -68,6 +72,7 @@ TEST_P(ThreeJointLegs, ClimbsATenCentimetreStepSkippingItsRiser) {
   int skips = 0;
   for (int i = 0; i < r.metrics.leg_count; ++i) skips += r.metrics.skips[i];
   EXPECT_GT(skips, 0);
+  EXPECT_EQ(r.metrics.rule1_commanded_violations, 0);
 }
 
 // It walks down a 10 cm step and reaches the goal beyond. The slope adaptation shifts the body
@@ -77,6 +82,7 @@ TEST_P(ThreeJointLegs, WalksDownATenCentimetreStep) {
   const RunResult r = RunScenario(LoadShippedScenario("experiments/step-down-10cm-" + GetParam()));
   EXPECT_FALSE(r.metrics.fell);
   EXPECT_TRUE(r.metrics.goal_time.has_value());
+  EXPECT_EQ(r.metrics.rule1_commanded_violations, 0);
 }
 
 // A 7 cm obstacle under the left legs (Figure 7): the left legs skip onto it, and the robot
@@ -92,6 +98,7 @@ TEST_P(ThreeJointLegs, ItsLeftLegsClimbASevenCentimetreObstacleSkipping) {
     if (robot.legs[i].p_BM.y() > 0) left_skips += r.metrics.skips[i];
   }
   EXPECT_GT(left_skips, 0);
+  EXPECT_EQ(r.metrics.rule1_commanded_violations, 0);
 }
 
 INSTANTIATE_TEST_SUITE_P(Robots, ThreeJointLegs, ::testing::Values("hexapod3", "octopod3"),

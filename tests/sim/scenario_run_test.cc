@@ -78,6 +78,7 @@ TEST_P(EveryTerrainType, BuildsAndRunsFiveSecondsWithoutNaN) {
                           "mean_yaw_rate_deg_s",
                           "steps",
                           "rule1_violations",
+                          "rule1_commanded_violations",
                           "min_stability_margin",
                           "all_feet_contact_time",
                           "joint_limit_hits",

@@ -62,6 +62,36 @@ TEST(World, ReleasesTheRobotInItsReferencePostureAboveTheGround) {
   }
 }
 
+// Commanded Rule 1: a tick counts when two ring neighbours are both in the air for a step,
+// whatever the feet touch; two legs apart on the ring may step together. Counted once the
+// release is over.
+TEST(MetricsRecorder, CountsTwoNeighboursSteppingTogetherAsACommandedRule1Violation) {
+  const RobotModel robot = LoadRobotFile(ResolveRobotPath("genghis2"));
+  Scenario scenario = FlatScenario("genghis2");
+  scenario.levels.movement = true;
+  const World world(robot, scenario);
+  MetricsRecorder recorder(world, scenario);
+  ControllerState state;
+  const auto& ring = robot.neighbour_ring;
+  state.terrain.legs[ring[0]].stepping = true;
+  state.terrain.legs[ring[1]].stepping = true;
+  recorder.Record(world, state, 0.5);  // still the release: not counted
+  EXPECT_EQ(recorder.metrics().rule1_commanded_violations, 0);
+  recorder.Record(world, state, kReleaseTimeout + 0.01);
+  EXPECT_EQ(recorder.metrics().rule1_commanded_violations, 1);
+  state.terrain.legs[ring[1]].stepping = false;
+  state.terrain.legs[ring[2]].stepping = true;  // ring[0] and ring[2] are not neighbours
+  recorder.Record(world, state, kReleaseTimeout + 0.02);
+  EXPECT_EQ(recorder.metrics().rule1_commanded_violations, 1);
+  state.terrain.legs[ring[robot.leg_count - 1]].stepping = true;  // ring[0]'s other neighbour
+  recorder.Record(world, state, kReleaseTimeout + 0.03);
+  EXPECT_EQ(recorder.metrics().rule1_commanded_violations, 2);
+  // down on a foothold that failed its trial, not lifted back yet: not in the air
+  state.terrain.legs[ring[0]].awaits_lift_back = true;
+  recorder.Record(world, state, kReleaseTimeout + 0.04);
+  EXPECT_EQ(recorder.metrics().rule1_commanded_violations, 2);
+}
+
 // The height of the ground under (x, y), found by a ray straight down from 2 m up; the robot's
 // own geoms (group 0, 1) are not hit, only the terrain's (group 2).
 double GroundUnder(const World& world, double x, double y) {

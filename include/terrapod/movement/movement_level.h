@@ -111,6 +111,8 @@ class MovementLevel {
   // nothing to step for, the tokens passed on without lifting. Returns true if it lifted.
   bool StartStep(int leg, const DriveCommand& command, const Posture& feet, MovementState& state,
                  TerrainState& terrain) const noexcept;
+  // Whether a leg owed a lift back must wait for it: a neighbour is in the air.
+  bool AwaitsNeighbours(int leg, const TerrainState& terrain) const noexcept;
 
   RobotModel robot_;
   MovementConfig config_;

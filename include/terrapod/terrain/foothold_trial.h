@@ -8,8 +8,9 @@
 //
 // Reads:  the leg's state, whether its neighbours are stepping.
 // Writes: the leg's trial state; on a failure, its mode (kFailed, so the movement level takes
-//         the foot back to the ground it stepped from), its failure count, and its
-//         neighbours' steps still in the air, taken back the same way.
+//         the foot back to the ground it stepped from, once no neighbour is in the air for a
+//         step: awaits_lift_back), its failure count, and its neighbours' steps still in the
+//         air, taken back the same way at once.
 #pragma once
 
 #include <span>

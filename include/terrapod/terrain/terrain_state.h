@@ -45,7 +45,16 @@ struct LegTerrainState {
   // neighbours stepped (foothold_trial.h); step_origin is kept meanwhile
   bool on_trial = false;
   bool trial_neighbours_lifted = false;  // a neighbour has stepped since the landing
+  // the foothold failed its trial: the leg, down on it, is owed a lift back onto step_origin,
+  // which waits until no neighbour is in the air for a step (Rule 1)
+  bool awaits_lift_back = false;
 };
+
+// A leg in the air for a step, from its lift-off to the landing (Rule 1 forbids two neighbours
+// so); not one whose foothold failed its trial, down on it still, until it is lifted back.
+inline bool StepInTheAir(const LegTerrainState& leg) noexcept {
+  return leg.stepping && !leg.awaits_lift_back;
+}
 
 struct TerrainState {
   std::array<LegTerrainState, kMaxLegs> legs{};

@@ -70,6 +70,7 @@ void Run(const RunOptions& o) {
     for (int k = 0; k < robot.leg_count; ++k) gait.ring.push_back(robot.neighbour_ring[k] + 1);
     gait.phase.resize(robot.leg_count);
     gait.contact.resize(robot.leg_count);
+    gait.has_contact = true;
   }
   const sim::RunResult result = sim::RunScenario(scenario, [&](const sim::TickView& tick) {
     if (log) log->Write(tick);

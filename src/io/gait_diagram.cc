@@ -53,6 +53,7 @@ GaitLog ReadGaitLog(const std::string& path) {
 
   GaitLog log;
   log.ring = RingFromHeader(table.header, legs);
+  log.has_contact = std::all_of(contact.begin(), contact.end(), [](int c) { return c >= 0; });
   log.phase.resize(legs);
   log.contact.resize(legs);
   for (std::size_t r = 0; r < table.rows.size(); ++r) {
@@ -108,6 +109,32 @@ std::string GaitDiagramSvg(const GaitLog& log, const std::string& title) {
       start = k;
     }
   }
+  // Rule 1 by the ground truth: both neighbours' feet off the ground, once each foot has touched
+  // the ground (not the drop of the release)
+  std::size_t landed = 0;
+  for (const std::vector<bool>& c : log.contact) {
+    landed =
+        std::max(landed, static_cast<std::size_t>(std::find(c.begin(), c.end(), true) - c.begin()));
+  }
+  for (int r = 0; log.has_contact && r < rows && rows >= 2; ++r) {
+    if (rows == 2 && r == 1) break;  // two legs: one pair
+    const int a = log.ring[r] - 1, b = log.ring[(r + 1) % rows] - 1;
+    std::vector<double> ys = {top + (r + 1) * row_height};
+    if (r == rows - 1) ys = {top, top + rows * row_height};  // the pair round the ring's end
+    const auto both_off = [&](std::size_t k) { return !log.contact[a][k] && !log.contact[b][k]; };
+    for (std::size_t k = landed; k < log.time.size(); ++k) {
+      if (!both_off(k)) continue;
+      std::size_t end = k;
+      while (end + 1 < log.time.size() && both_off(end + 1)) ++end;
+      const double t_end = end + 1 < log.time.size() ? log.time[end + 1] : log.time.back();
+      for (double y : ys) {
+        svg << "<line x1=\"" << x(log.time[k]) << "\" y1=\"" << y << "\" x2=\""
+            << std::max(x(t_end), x(log.time[k]) + 1) << "\" y2=\"" << y
+            << "\" stroke=\"#d00\" stroke-width=\"3\"/>\n";
+      }
+      k = end;
+    }
+  }
   const double axis = top + rows * row_height + 10;
   svg << "<line x1=\"" << left << "\" y1=\"" << axis << "\" x2=\"" << left + plot << "\" y2=\""
       << axis << "\" stroke=\"#000\"/>\n";
@@ -119,6 +146,10 @@ std::string GaitDiagramSvg(const GaitLog& log, const std::string& title) {
         << "\">" << t << "</text>\n";
   }
   svg << "<text x=\"" << left + plot - 40 << "\" y=\"" << axis + 32 << "\">time, s</text>\n";
+  if (log.has_contact) {
+    svg << "<text x=\"" << left << "\" y=\"" << axis + 32
+        << "\" fill=\"#d00\">red: two ring neighbours' feet both off the ground</text>\n";
+  }
   svg << "</svg>\n";
   return svg.str();
 }

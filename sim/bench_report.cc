@@ -39,6 +39,7 @@ BenchSummary Summary(const std::vector<const BenchRun*>& runs, const std::string
   for (const BenchRun* run : runs) {
     const RunMetrics& m = run->result.metrics;
     ++s.runs;
+    if (run->error.empty() && m.rule1_violations == 0) ++s.rule1_clean;
     if (!run->error.empty()) {
       ++s.errors;
     } else if (m.success) {
@@ -113,17 +114,17 @@ std::vector<BenchSummary> Summarize(const std::vector<BenchRun>& runs) {
 std::string SummaryTable(const std::vector<BenchSummary>& summaries) {
   std::string text;
   char line[256];
-  std::snprintf(line, sizeof line, "%-14s %-13s %5s %8s %7s %6s %6s %6s %8s %6s %8s %8s\n",
+  std::snprintf(line, sizeof line, "%-14s %-13s %5s %8s %7s %6s %6s %6s %8s %6s %8s %8s %8s\n",
                 "family", "controller", "runs", "success", "cm/s", "BL/s", "falls", "stuck",
-                "timeout", "error", "least mm", "median");
+                "timeout", "error", "least mm", "median", "no R1");
   text += line;
   for (const BenchSummary& s : summaries) {
-    std::snprintf(line, sizeof line, "%-14s %-13s %5d %7.0f%% %7s %6s %6d %6d %8d %6d %8s %8s\n",
-                  s.family.c_str(), s.controller.c_str(), s.runs, 100.0 * s.success_rate(),
-                  OrDash(s.mean_speed, "%.2f", 100.0).c_str(),
-                  OrDash(s.mean_speed_bl, "%.3f", 1.0).c_str(), s.falls, s.stuck, s.timeouts,
-                  s.errors, OrDash(s.least_margin, "%.1f", 1000.0).c_str(),
-                  OrDash(s.median_margin, "%.1f", 1000.0).c_str());
+    std::snprintf(
+        line, sizeof line, "%-14s %-13s %5d %7.0f%% %7s %6s %6d %6d %8d %6d %8s %8s %8d\n",
+        s.family.c_str(), s.controller.c_str(), s.runs, 100.0 * s.success_rate(),
+        OrDash(s.mean_speed, "%.2f", 100.0).c_str(), OrDash(s.mean_speed_bl, "%.3f", 1.0).c_str(),
+        s.falls, s.stuck, s.timeouts, s.errors, OrDash(s.least_margin, "%.1f", 1000.0).c_str(),
+        OrDash(s.median_margin, "%.1f", 1000.0).c_str(), s.rule1_clean);
     text += line;
   }
   return text;
@@ -171,20 +172,20 @@ nlohmann::json BenchJson(const std::vector<BenchRun>& runs,
   }
   out["summary"] = nlohmann::json::array();
   for (const BenchSummary& s : summaries) {
-    out["summary"].push_back(
-        {{"family", s.family},
-         {"controller", s.controller},
-         {"runs", s.runs},
-         {"successes", s.successes},
-         {"success_rate", s.success_rate()},
-         {"falls", s.falls},
-         {"stuck", s.stuck},
-         {"timeouts", s.timeouts},
-         {"errors", s.errors},
-         {"mean_speed_on_success", OrNull(s.mean_speed)},
-         {"mean_speed_on_success_bl_s", OrNull(s.mean_speed_bl)},
-         {"least_stability_margin_on_success", OrNull(s.least_margin)},
-         {"median_least_stability_margin_on_success", OrNull(s.median_margin)}});
+    out["summary"].push_back({{"family", s.family},
+                              {"controller", s.controller},
+                              {"runs", s.runs},
+                              {"successes", s.successes},
+                              {"success_rate", s.success_rate()},
+                              {"falls", s.falls},
+                              {"stuck", s.stuck},
+                              {"timeouts", s.timeouts},
+                              {"errors", s.errors},
+                              {"mean_speed_on_success", OrNull(s.mean_speed)},
+                              {"mean_speed_on_success_bl_s", OrNull(s.mean_speed_bl)},
+                              {"least_stability_margin_on_success", OrNull(s.least_margin)},
+                              {"median_least_stability_margin_on_success", OrNull(s.median_margin)},
+                              {"runs_without_rule1_violations", s.rule1_clean}});
   }
   return out;
 }

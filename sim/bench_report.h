@@ -1,8 +1,9 @@
 // What terrapod bench reports from the runs of a course: a summary per terrain family and
 // controller (success rate, mean speed on success, falls, stuck, timeouts, least and median
-// stability margin), the table of it, results.json and results.csv, and an SVG chart of the success
-// rate by difficulty with one line per controller. Pure functions of the runs: the same runs give
-// the same text, byte for byte (wall times appear only in the JSON's timing fields).
+// stability margin, runs without a Rule 1 tick), the table of it, results.json and results.csv, and
+// an SVG chart of the success rate by difficulty with one line per controller. Pure functions of
+// the runs: the same runs give the same text, byte for byte (wall times appear only in the JSON's
+// timing fields).
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -29,6 +30,8 @@ struct BenchSummary {
   // m, the median over the successful runs of each run's least margin: one bad tick in one
   // run (-infinity when no foot touched) decides least_margin, not this
   std::optional<double> median_margin;
+  // runs, whatever their outcome, with no Rule 1 tick by the ground truth (rule1_violations 0)
+  int rule1_clean = 0;
   double success_rate() const { return runs > 0 ? static_cast<double>(successes) / runs : 0.0; }
 };
 

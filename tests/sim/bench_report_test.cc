@@ -29,6 +29,7 @@ BenchRun MakeRun(const std::string& family, int difficulty, const std::string& c
   m.mean_speed = speed;
   m.min_stability_margin = margin;
   if (m.success) m.goal_time = 10.0;
+  m.rule1_violations = outcome == Outcome::kSuccess ? 0 : 3;
   return run;
 }
 
@@ -81,6 +82,10 @@ TEST(BenchReport, SummariesCountEachOutcomeOnceAndAverageSuccessesOnly) {
   EXPECT_NEAR(*a.least_margin, 0.01, 1e-12);
   EXPECT_NEAR(*a.median_margin, 0.0125, 1e-12);  // of 0.01 and 0.015
   EXPECT_NEAR(*t.median_margin, 0.02, 1e-12);
+  // the successes here have no Rule 1 tick, the other outcomes 3; an error has no metrics
+  EXPECT_EQ(t.rule1_clean, 1);
+  EXPECT_EQ(a.rule1_clean, 2);
+  EXPECT_EQ(Find(all, "all", "terrapod").rule1_clean, 2);
 }
 
 TEST(BenchReport, AFamilyWithoutSuccessHasNoSpeed) {
@@ -112,6 +117,7 @@ TEST(BenchReport, TheJsonHoldsEveryRunAndSummary) {
   EXPECT_EQ(j["runs"][3]["family"], "steps");
   EXPECT_EQ(j["summary"].size(), 6u);
   EXPECT_EQ(j["summary"][0]["success_rate"], 1.0);
+  EXPECT_EQ(j["summary"][0]["runs_without_rule1_violations"], 1);
 }
 
 TEST(BenchReport, TheChartHasALinePerControllerAndAPointPerDifficultyRun) {

@@ -95,6 +95,7 @@ TEST(BenchReport, AFamilyWithoutSuccessHasNoSpeed) {
   EXPECT_FALSE(all[0].least_margin);
   EXPECT_FALSE(all[0].median_margin);
   EXPECT_NE(SummaryTable(all).find("holes"), std::string::npos);
+  EXPECT_NE(SummaryTable(all).find("no R1"), std::string::npos);
 }
 
 TEST(BenchReport, TheCsvHasOneRowPerRunWithItsOutcome) {

@@ -146,22 +146,24 @@ void MetricsRecorder::Record(const World& world, const ControllerState& state, d
                         (walking && metrics_.all_feet_contact_time &&
                          t >= *metrics_.all_feet_contact_time + kSettleTime) ||
                         (walking && t >= kReleaseTimeout);
-  for (int i = 0; released && i < robot.leg_count; ++i) {
-    const int next = robot.neighbour_ring[(i + 1) % robot.leg_count];
-    if (!on[robot.neighbour_ring[i]] && !on[next]) {
-      ++metrics_.rule1_violations;
-      break;
+  // Rule 1: some pair of ring neighbours both off the ground; both in the air for a step
+  const auto some_neighbours = [&robot](const auto& both) {
+    for (int k = 0; k < robot.leg_count; ++k) {
+      if (both(robot.neighbour_ring[k], robot.neighbour_ring[(k + 1) % robot.leg_count])) {
+        return true;
+      }
     }
-  }
-  for (int i = 0; released && i < robot.leg_count; ++i) {
-    const int next = robot.neighbour_ring[(i + 1) % robot.leg_count];
-    if (StepInTheAir(state.terrain.legs[robot.neighbour_ring[i]]) &&
-        StepInTheAir(state.terrain.legs[next])) {
-      ++metrics_.rule1_commanded_violations;
-      break;
-    }
-  }
+    return false;
+  };
+  const auto& legs = state.terrain.legs;
   if (released) {
+    if (some_neighbours([&on](int a, int b) { return !on[a] && !on[b]; })) {
+      ++metrics_.rule1_violations;
+    }
+    if (some_neighbours(
+            [&legs](int a, int b) { return StepInTheAir(legs[a]) && StepInTheAir(legs[b]); })) {
+      ++metrics_.rule1_commanded_violations;
+    }
     const mjtNum* com = d->subtree_com + 3 * world.torso_body();
     const double margin = StabilityMargin(support, Vec2(com[0], com[1]));
     if (!metrics_.min_stability_margin || margin < *metrics_.min_stability_margin) {

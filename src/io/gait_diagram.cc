@@ -116,8 +116,9 @@ std::string GaitDiagramSvg(const GaitLog& log, const std::string& title) {
     landed =
         std::max(landed, static_cast<std::size_t>(std::find(c.begin(), c.end(), true) - c.begin()));
   }
-  for (int r = 0; log.has_contact && r < rows && rows >= 2; ++r) {
-    if (rows == 2 && r == 1) break;  // two legs: one pair
+  // pairs of ring neighbours (two legs make one pair, not two)
+  const int pairs = !log.has_contact || rows < 2 ? 0 : (rows == 2 ? 1 : rows);
+  for (int r = 0; r < pairs; ++r) {
     const int a = log.ring[r] - 1, b = log.ring[(r + 1) % rows] - 1;
     std::vector<double> ys = {top + (r + 1) * row_height};
     if (r == rows - 1) ys = {top, top + rows * row_height};  // the pair round the ring's end

@@ -65,9 +65,10 @@ neighbour_ring: [1, 3, 5, 6, 4, 2]
 # How the controller walks it (docs/robot-format.md, walking): its steps come down 1.5 mm per
 # move between load readings (the controller's default, 0.65 mm) and are lifted and carried at
 # 0.15 m/s (0.25), and the balances may move a foot at 0.12 m/s (0.05) to keep up with them.
-# scenarios/walking: smooth ground 2.74 cm/s instead of 2.07 (the paper: about 5), turning on
-# the spot 7.7 deg/s instead of 5.7 (the paper: about 8; 7.95 on average from 8 starts), no
-# Rule 1 tick in either. On its 47 course set-ups from 3 starts each, 82 of 141 goals instead
-# of 78, 4 falls against 3, the 76 both reached 22 % sooner (docs/walking-experiments.md,
-# "Twelfth session").
+# The stroke is the controller's default kept within its feet's reach (docs/robot-format.md,
+# size): 3.8 cm, as its yaw joints allow 4.8 cm either way.
+# scenarios/walking: smooth ground 2.92 cm/s (the paper: about 5), turning on the spot 8.0 deg/s
+# (the paper: about 8), no Rule 1 tick in either. On its 47 course set-ups from 3 starts each,
+# 81 of 141 goals and 2 falls (docs/walking-experiments.md, "Twelfth session" and "Fifteenth
+# session").
 walking: {max_foot_speed: 0.12, step_speed: 0.15, paused_step_descent_speed: 0.15}

@@ -55,7 +55,7 @@ void Controller::RequestLegShift(int leg, const Vec3& delta) noexcept {
   LegTerrainState& s = state_.terrain.legs[leg];
   if (s.mode != LegTerrainMode::kSupport) return;
   BeginShift(config_.terrain.shift_lift, config_.terrain.shift_speed, s,
-             state_.command.feet.p_BF[leg], delta);
+             state_.command.feet.p_BF[leg], Vec3(delta.x(), delta.y(), 0.0));
 }
 
 void Controller::ImposeNextStep(std::optional<int> leg) noexcept {

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "terrapod/model/reach.h"
+
 namespace terrapod {
 
 double StandingHeight(const RobotModel& robot) noexcept {
@@ -39,6 +41,10 @@ void ScaleLengthsAndSpeeds(double scale, BalanceConfig& posture, TerrainConfig& 
 
   drive.cliff_back_distance *= scale;
   drive.cliff_drop *= scale;  // 0 (derived from the robot's reach) stays 0
+}
+
+void FitStrokeToReach(const RobotModel& robot, MovementConfig& movement) {
+  movement.stroke = std::min(movement.stroke, kStrokeReachFraction * StrokeReach(robot));
 }
 
 }  // namespace terrapod

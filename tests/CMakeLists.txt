@@ -17,7 +17,7 @@ terrapod_test(posture_tests unit posture/rigid_transform_test.cc posture/posture
 terrapod_test(io_tests unit io/robot_file_test.cc io/scenario_file_test.cc
   io/gait_diagram_test.cc io/sensing_report_test.cc)
 terrapod_test(terrain_tests unit terrain/foothold_search_test.cc terrain/foothold_trial_test.cc
-              terrain/deep_foothold_test.cc)
+              terrain/deep_foothold_test.cc terrain/shift_landing_test.cc)
 terrapod_test(movement_tests unit movement/token_ring_test.cc movement/movement_level_test.cc)
 terrapod_test(drive_tests unit drive/drive_level_test.cc)
 terrapod_test(controller_tests unit controller/controller_test.cc controller/allocation_test.cc
@@ -52,10 +52,11 @@ set_tests_properties(cli.gait_rejects.missing-log PROPERTIES LABELS scenario)
 add_test(NAME cli.sensing_rejects.missing-log
   COMMAND ${expect} "no-such-log.csv" $<TARGET_FILE:terrapod> sensing no-such-log.csv)
 set_tests_properties(cli.sensing_rejects.missing-log PROPERTIES LABELS scenario)
-# a robot outside the sizes the defaults were tuned on is told how they are scaled for it
+# a robot outside the sizes the defaults were tuned on is told how they are scaled for it (its
+# stroke, 0.625 x 6 cm, then kept within 0.8 of its feet's reach)
 add_test(NAME cli.robot.prints_size_scale COMMAND $<TARGET_FILE:terrapod> robot hexapod3-small)
 set_tests_properties(cli.robot.prints_size_scale PROPERTIES LABELS scenario
-  PASS_REGULAR_EXPRESSION "stands 5.0 cm high, outside the 8 to 10 cm [^\n]* scaled by 0.625\nwalking: stroke 3.7 cm, balances' foot speed up to 0.0312 m/s, steps lifted 1.6 cm at 0.156 m/s")
+  PASS_REGULAR_EXPRESSION "every foot reaches 4.4 cm ahead of and behind its reference foot\nsize: stands 5.0 cm high, outside the 8 to 10 cm [^\n]* scaled by 0.625\nwalking: stroke 3.5 cm, balances' foot speed up to 0.0312 m/s, steps lifted 1.6 cm at 0.156 m/s")
 add_test(NAME cli.posture_rejects.bad-robot
   COMMAND ${expect} "nosuch" $<TARGET_FILE:terrapod> posture nosuch)
 set_tests_properties(cli.run_rejects.robot-walking cli.run_rejects.missing-file

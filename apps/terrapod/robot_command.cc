@@ -59,6 +59,8 @@ void AddRobotCommand(CLI::App& app) {
       }
     }
     std::printf("\n");
+    std::printf("every foot reaches %.1f cm ahead of and behind its reference foot\n",
+                100 * StrokeReach(robot));
     // the controller's defaults, scaled to the robot's size (size_scaling.h)
     const double scale = SizeScale(robot);
     std::printf("size: stands %.1f cm high, ", 100 * StandingHeight(robot));
@@ -76,6 +78,7 @@ void AddRobotCommand(CLI::App& app) {
     MovementConfig movement;
     DriveConfig drive;
     ScaleLengthsAndSpeeds(scale, posture, terrain, movement, drive);
+    FitStrokeToReach(robot, movement);
     // how the controller walks it: the robot file's walking defaults, or the controller's own
     const WalkingDefaults& w = robot.walking;
     const auto from = [](const std::optional<double>& v) { return v ? " (robot file)" : ""; };

@@ -581,10 +581,12 @@ Scenario ParseScenarioYaml(const std::string& text, const std::string& file_name
     scenario.start_yaw = start.OptionalDouble("yaw_deg").value_or(0.0) * kRadPerDeg;
   }
   if (root["levels"].present()) scenario.levels = ReadLevels(root["levels"]);
-  // the controller's defaults scaled to the robot's size, then the robot's own walking defaults,
-  // in a scenario that walks; the scenario's own keys below override both
+  // the controller's defaults scaled to the robot's size (the stroke within its reach), then the
+  // robot's own walking defaults, in a scenario that walks; the scenario's own keys below
+  // override both
   ScaleLengthsAndSpeeds(SizeScale(robot), scenario.posture_level, scenario.terrain_level,
                         scenario.movement, scenario.drive_level);
+  FitStrokeToReach(robot, scenario.movement);
   if (scenario.levels.movement) ApplyWalkingDefaults(robot.walking, scenario);
   const YamlReader terrain = root["terrain"];
   if (terrain.present()) {

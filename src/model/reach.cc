@@ -52,4 +52,20 @@ double FrontReachPastBody(const RobotModel& robot, double height) {
   return farthest - robot.body.size.x() / 2;
 }
 
+double StrokeReach(const RobotModel& robot) {
+  double least = kFarthest;
+  for (int i = 0; i < robot.leg_count; ++i) {
+    const LegModel& leg = robot.legs[i];
+    for (const double direction : {1.0, -1.0}) {
+      double reach = 0.0;
+      while (reach < least &&
+             Reaches(leg, leg.p_BF_reference + Vec3(direction * (reach + kProbe), 0.0, 0.0))) {
+        reach += kProbe;
+      }
+      least = std::min(least, reach);
+    }
+  }
+  return least;
+}
+
 }  // namespace terrapod

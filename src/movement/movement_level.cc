@@ -145,8 +145,10 @@ void MovementLevel::Step(const DriveCommand& command, const Posture& feet, Movem
     // lifted clear of the ground it goes back onto: from the bottom of a search beyond an
     // edge, a lift from where the foot hangs would carry it into the edge's face
     const double lift = std::max(config_.step_height, r.z() + config_.step_height - p.z());
-    BeginShift(lift, config_.step_speed, leg, p,
-               Vec3(r.x() - p.x(), robot_.legs[i].joint_count == 3 ? r.y() - p.y() : 0, 0.0));
+    // measured at the foothold's height, so that a 2-joint foot comes down over it
+    const Vec3 back(r.x() - p.x(), robot_.legs[i].joint_count == 3 ? r.y() - p.y() : 0,
+                    r.z() - p.z());
+    BeginShift(lift, config_.step_speed, leg, p, back);
     if (leg.mode != LegTerrainMode::kShift) leg.mode = LegTerrainMode::kDescend;  // already there
   }
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "terrapod/terrain/leg_motion.h"
 
@@ -13,6 +14,8 @@ void BeginShift(double lift, double speed, LegTerrainState& state, const Vec3& p
   state.shift_remaining = horizontal.norm();
   if (state.shift_remaining < 1e-6) return;
   state.shift_direction = horizontal / state.shift_remaining;
+  state.shift_goal = p_BF + delta;
+  state.shift_goal_yaw = std::numeric_limits<double>::quiet_NaN();
   state.shift_height = p_BF.z() + lift;
   state.shift_speed = speed;
   state.skip_height = 0.0;
@@ -24,6 +27,13 @@ void ShiftLeg(const LegModel& leg, const JointAngleLevers& levers, const Terrain
               double dt, const Vec3& measured, LegTerrainState& state, JointAngles& q,
               Vec3& p_BF) noexcept {
   const double step = state.shift_speed * dt;
+  // a 2-joint leg: the yaw angle over the goal, where the foot still is on its ground (the
+  // lift and the descent leave the yaw as it is)
+  const bool by_yaw = leg.joint_count == 2;
+  if (by_yaw && !std::isfinite(state.shift_goal_yaw)) {
+    const IkResult ik = InverseKinematicsXZ(leg, state.shift_goal, q);
+    state.shift_goal_yaw = ik.q[0];
+  }
   state.lifting = p_BF.z() < state.shift_height - 1e-4;
   if (state.lifting) {  // first off the ground
     const Vec3 up =
@@ -32,11 +42,16 @@ void ShiftLeg(const LegModel& leg, const JointAngleLevers& levers, const Terrain
     state.shift_height = p_BF.z();  // as high as it goes
     state.lifting = false;
   }
+  const Vec3& direction = state.shift_direction;
+  if (by_yaw) {  // what is left, as far as the foot is from the goal's yaw at its present height
+    JointAngles at_goal = q;
+    at_goal[0] = state.shift_goal_yaw;
+    state.shift_remaining = std::max(0.0, direction.dot(ForwardKinematics(leg, at_goal) - p_BF));
+  }
   if (state.shift_remaining < 1e-3) {  // there: let the foot down
     state.mode = LegTerrainMode::kDescend;
     return;
   }
-  const Vec3& direction = state.shift_direction;
   // the foot lags its command along the move: something is in the way
   const double lag = direction.dot(p_BF - measured);
   if (config.leg_collision_avoidance && lag > config.collision_lag) {
@@ -55,7 +70,9 @@ void ShiftLeg(const LegModel& leg, const JointAngleLevers& levers, const Terrain
   const double progress = direction.dot(moved);
   state.shift_remaining -= progress;
   if (progress < 0.2 * std::min(step, state.shift_remaining + progress)) {
-    state.shift_remaining = 0.0;  // at the edge of its workspace: this is as far as it goes
+    // at the edge of its workspace: this is as far as it goes
+    state.shift_remaining = 0.0;
+    state.shift_goal_yaw = q[0];
   }
 }
 

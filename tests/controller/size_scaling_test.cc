@@ -66,5 +66,19 @@ TEST(SizeScaling, ScalesLengthsAndSpeedsAndLeavesTimesAnglesAndCounts) {
   EXPECT_EQ(drive.back_off_time, d0.back_off_time);
 }
 
+// The default stroke is kept within the feet's reach: genghis2's 2-joint feet reach 4.8 cm
+// either way, so its 6 cm becomes 0.8 x 4.8; the 3-joint robots keep theirs.
+TEST(SizeScaling, TheDefaultStrokeStaysWithinTheFeetsReach) {
+  MovementConfig genghis2;
+  FitStrokeToReach(testing::ShippedRobot("genghis2"), genghis2);
+  EXPECT_NEAR(genghis2.stroke, kStrokeReachFraction * 0.0482, 0.002);
+  EXPECT_LT(genghis2.stroke, MovementConfig{}.stroke);
+  for (const char* name : {"hexapod3", "quadruped3", "octopod3"}) {
+    MovementConfig movement;
+    FitStrokeToReach(testing::ShippedRobot(name), movement);
+    EXPECT_EQ(movement.stroke, MovementConfig{}.stroke) << name;
+  }
+}
+
 }  // namespace
 }  // namespace terrapod

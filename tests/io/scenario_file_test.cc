@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <numbers>
@@ -13,6 +14,9 @@
 #include <vector>
 
 #include "terrapod/io/input_error.h"
+#include "terrapod/io/robot_file.h"
+#include "terrapod/model/reach.h"
+#include "terrapod/size_scaling.h"
 
 namespace terrapod {
 namespace {
@@ -282,7 +286,8 @@ TEST(ScenarioFile, TheTerrainLevelAndMovementNumbersAreRead) {
   EXPECT_FALSE(s.movement.start_token_holders.has_value());
   const Scenario plain = Parse(kMinimal);
   EXPECT_EQ(plain.terrain_level.descent_speed, TerrainConfig().descent_speed);
-  EXPECT_EQ(plain.movement.stroke, MovementConfig().stroke);
+  // genghis2's feet reach 4.8 cm ahead and behind: its default stroke is kept within that
+  EXPECT_NEAR(plain.movement.stroke, kStrokeReachFraction * 0.0482, 0.002);
   EXPECT_TRUE(plain.movement.latch_support);
 }
 
@@ -310,7 +315,7 @@ TEST(ScenarioFile, TheRobotsWalkingDefaultsApplyWhenItWalksUnlessTheScenarioSets
   EXPECT_EQ(own_descent.terrain_level.paused_step_descent_speed, 0.15);  // the robot's, still
   EXPECT_EQ(own_descent.terrain_level.search_step, 0.03);
   const Scenario switches = Parse("name: t\nrobot: genghis2-contacts\n" + walks);
-  EXPECT_EQ(switches.movement.stroke, MovementConfig().stroke);
+  EXPECT_NEAR(switches.movement.stroke, kStrokeReachFraction * 0.0482, 0.002);  // its reach
   EXPECT_EQ(switches.movement.step_speed, MovementConfig().step_speed);
   EXPECT_EQ(switches.posture_level.max_foot_speed, BalanceConfig().max_foot_speed);
 }
@@ -412,7 +417,11 @@ TEST(ScenarioFile, TerrainTypesHaveTheirFileNames) {
 TEST(ScenarioFile, ScalesTheDefaultsToTheRobotsSize) {
   const Scenario small = Parse(
       "name: x\nrobot: hexapod3-small\nlevels: {posture: true, terrain: true, movement: true}\n");
-  EXPECT_DOUBLE_EQ(small.movement.stroke, 0.625 * MovementConfig{}.stroke);
+  // the stroke scaled too, and kept within the feet's reach (4.4 cm either way)
+  const RobotModel small_robot = LoadRobotFile(ResolveRobotPath("hexapod3-small"));
+  EXPECT_DOUBLE_EQ(
+      small.movement.stroke,
+      std::min(0.625 * MovementConfig{}.stroke, kStrokeReachFraction * StrokeReach(small_robot)));
   EXPECT_DOUBLE_EQ(small.movement.step_height, 0.625 * MovementConfig{}.step_height);
   EXPECT_DOUBLE_EQ(small.terrain_level.descent_speed, 0.625 * TerrainConfig{}.descent_speed);
   EXPECT_DOUBLE_EQ(small.posture_level.max_foot_speed, 0.625 * BalanceConfig{}.max_foot_speed);

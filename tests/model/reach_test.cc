@@ -34,5 +34,12 @@ TEST(Reach, Hexapod3sFrontFeetReachWellPastItsFace) {
   EXPECT_TRUE(std::isnan(FrontReachPastBody(robot, 0.50)));
 }
 
+// genghis2's feet, 7.5 cm out from their yaw axes, reach 7.5 sin 40 = 4.8 cm either way along x
+// at the reference height; hexapod3's reach past its 7 cm stroke.
+TEST(Reach, Genghis2sFeetMoveFourPointEightCentimetresEitherWay) {
+  EXPECT_NEAR(StrokeReach(Robot("genghis2")), 0.0482, 0.002);
+  EXPECT_GT(StrokeReach(Robot("hexapod3")), 0.08);
+}
+
 }  // namespace
 }  // namespace terrapod

@@ -71,8 +71,8 @@ TEST_P(SpeedFormula, MeanSpeedMatchesEquationEight) {
   EXPECT_NEAR(measured, predicted, 0.15 * predicted);
 }
 
-// genghis2 with load sensing is left out: by this measure it walks 35% faster than eq. 8
-// predicts (reported in issue 5).
+// genghis2 with load sensing is left out: by this measure it walks 26% faster than eq. 8
+// predicts (35% before its steps came down where aimed; reported in issue 5).
 INSTANTIATE_TEST_SUITE_P(Robots, SpeedFormula,
                          ::testing::Values("hexapod3", "genghis2-contacts", "quadruped3",
                                            "octopod3"),
@@ -137,13 +137,14 @@ INSTANTIATE_TEST_SUITE_P(Robots, TurnsOnTheSpot,
                          ::testing::Values("genghis2", "hexapod3", "octopod3"), ParamName());
 
 // The paper's own robot, load sensing only, with its robot file's walking defaults: near the
-// paper's 8 degrees per second (7.7 when written, 7.95 on average from 8 starts; 5.7 with the
-// controller's defaults), with no Rule 1 tick (TurnsOnTheSpot).
+// paper's 8 degrees per second (8.0 when written, 7.92 to 8.18 from 3 starts; 7.7 before its
+// steps came down where aimed, 5.7 with the controller's defaults), with no Rule 1 tick
+// (TurnsOnTheSpot).
 TEST(TurnsOnTheSpotGenghis2, NearlyAsFastAsThePapersRobot) {
   const RunResult r = RunScenario(LoadShippedScenario("walking/turn-on-spot-genghis2"));
   RecordProperty("yaw_rate_deg_s", std::to_string((r.metrics.mean_yaw_rate * 57.2958)));
   EXPECT_FALSE(r.metrics.fell);
-  EXPECT_GE((r.metrics.mean_yaw_rate * 57.2958), 7.0);
+  EXPECT_GE((r.metrics.mean_yaw_rate * 57.2958), 7.5);
 }
 
 // A shipped driving scenario with its first terrain feature (the wall, the cliff's edge) moved

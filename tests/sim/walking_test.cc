@@ -80,14 +80,15 @@ TEST(WalksOnFlatGroundOctopod3, KeepsRuleOneByTheGroundTruthAndWalksFasterThanTh
 
 // genghis2 with load sensing only, with its robot file's walking defaults: its steps come down
 // at 0.15 m/s between the pauses its load readings need, and the balances move the feet at up
-// to 0.12 m/s (2.74 cm/s when written; 2.07 with the controller's defaults, 1.41 with the
-// paper's descent; the paper's robot 5).
+// to 0.12 m/s (2.92 cm/s when written, 2.91 to 2.92 from 3 starts; 2.74 before its steps came
+// down where aimed, 2.07 with the controller's defaults, 1.41 with the paper's descent; the
+// paper's robot 5).
 TEST(WalksOnFlatGroundGenghis2,
-     KeepsRuleOneByTheGroundTruthAndWalksAtLeastTwoAndAHalfCentimetresASecond) {
+     KeepsRuleOneByTheGroundTruthAndWalksAtLeastTwoPointEightCentimetresASecond) {
   const RunResult r = RunScenario(LoadShippedScenario("walking/flat-genghis2"));
   ExpectRuleOneAndSupportKept(r, 0.015);
   RecordProperty("mean_speed_cm_s", std::to_string(r.metrics.mean_speed * 100));
-  EXPECT_GT(r.metrics.mean_speed, 0.025);
+  EXPECT_GT(r.metrics.mean_speed, 0.028);
 }
 
 // Four legs: the stricter rule. Never two legs stepping at once (lifted, swinging forward or

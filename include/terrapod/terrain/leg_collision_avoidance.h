@@ -16,9 +16,12 @@
 
 namespace terrapod {
 
-// Starts a horizontal move of the foot by `delta` (body frame; its z is ignored): the foot is
-// lifted by `lift` (m), moved at `speed` (m/s), and let down. A 2-joint leg moves only along x. A
-// step of the movement level is such a move.
+// Starts a horizontal move of the foot by `delta` (body frame): the foot is lifted by `lift`
+// (m), moved at `speed` (m/s), and let down. delta's z says at what height, relative to the
+// foot, the move is measured: where the foot is expected to come down (0: its own ground). A
+// 2-joint leg moves only along x, and on an arc: its move ends at the yaw angle that puts the
+// foot over p_BF + delta at that height, not delta's distance covered in the air. A step of the
+// movement level is such a move.
 void BeginShift(double lift, double speed, LegTerrainState& state, const Vec3& p_BF,
                 const Vec3& delta) noexcept;
 

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <array>
+#include <limits>
 
 #include "terrapod/model/robot_model.h"
 #include "terrapod/posture/rigid_transform.h"
@@ -33,6 +34,13 @@ struct LegTerrainState {
   double shift_remaining = 0.0;
   double shift_height = 0.0;
   double shift_speed = 0.0;  // m/s
+  // where the move should put the foot down (body frame, at the height of the ground it is
+  // expected on). A 2-joint foot swings on an arc about its yaw axis: lifted, its lever is
+  // longer, so the same distance covered in the air is less once it is down. Its move ends at
+  // the yaw angle that puts it over the goal at that height (found at the move's first tick;
+  // NaN until then).
+  Vec3 shift_goal = Vec3::Zero();
+  double shift_goal_yaw = std::numeric_limits<double>::quiet_NaN();
   double skip_height = 0.0;  // m the leg has been lifted by skips in this move
   int skips = 0;             // skipping manoeuvres, since the start
   bool at_highest = false;   // a skip found the leg as high as it goes

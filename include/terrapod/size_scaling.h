@@ -40,7 +40,7 @@ void ScaleLengthsAndSpeeds(double scale, BalanceConfig& posture, TerrainConfig& 
 // kStrokeReachFraction of StrokeReach (model/reach.h), the distance every foot can move ahead of
 // and behind its reference. A tripod's lone leg on its side is carried a whole stroke behind
 // the reference, so a longer stroke runs it into its joint limits (genghis2, whose 2-joint feet
-// reach 4.8 cm: its 6 cm default stroke becomes 4.3 cm). Like the scaling, it applies before a
+// reach 4.8 cm: its 6 cm default stroke becomes 3.8 cm). Like the scaling, it applies before a
 // robot file's walking section and a scenario's keys, which may set any stroke.
 inline constexpr double kStrokeReachFraction = 0.8;  // a margin for the body's sway as it walks
 void FitStrokeToReach(const RobotModel& robot, MovementConfig& movement);

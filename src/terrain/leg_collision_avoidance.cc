@@ -27,8 +27,8 @@ void ShiftLeg(const LegModel& leg, const JointAngleLevers& levers, const Terrain
               double dt, const Vec3& measured, LegTerrainState& state, JointAngles& q,
               Vec3& p_BF) noexcept {
   const double step = state.shift_speed * dt;
-  // a 2-joint leg: the yaw angle over the goal, where the foot still is on its ground (the
-  // lift and the descent leave the yaw as it is)
+  // a 2-joint leg: the yaw angle that puts the foot over the goal at the goal's height, found
+  // at the move's first tick (the lift and the descent leave the yaw as it is)
   const bool by_yaw = leg.joint_count == 2;
   if (by_yaw && !std::isfinite(state.shift_goal_yaw)) {
     const IkResult ik = InverseKinematicsXZ(leg, state.shift_goal, q);

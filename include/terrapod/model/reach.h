@@ -19,10 +19,7 @@ double FrontReachPastBody(const RobotModel& robot, double height);
 
 // How far every foot can move along x, ahead of and behind its reference foot, at the
 // reference height (a 2-joint leg's foot following its arc): the least over the legs and the
-// two directions (m). In a tripod the balances carry the one leg of a group that is alone on
-// its side (leg 4 of 1, 4, 5) a whole stroke behind the reference while its group supports: the
-// rotation balance turns the body toward the pair's side. So a stroke longer than this drives
-// that leg into its joint limits.
+// two directions (m). What bounds the default stroke (size_scaling.h).
 double StrokeReach(const RobotModel& robot);
 
 }  // namespace terrapod

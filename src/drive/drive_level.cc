@@ -75,9 +75,9 @@ DriveCommand DriveLevel::Step(const SensorFrame& frame, const DriveCommand& exte
   // `angle`: a turn on the spot would swing the leading feet on one side forward, toward the
   // edge or into the wall. False once it is done (or given up: a leg stuck, the odometry lost).
   DriveCommand turning{-direction * std::abs(course.speed), 0.0};
-  const auto turn_backing = [&](double angle) {
+  const auto turn_backing = [&](double angle, double rate = 1.0) {
     state.turned += body_turn * state.turn_sign;
-    turning.turn = state.turn_sign;
+    turning.turn = state.turn_sign * rate;
     return state.turned < angle && state.mode_time < config_.cliff_turn_timeout;
   };
 
@@ -143,7 +143,7 @@ DriveCommand DriveLevel::Step(const SensorFrame& frame, const DriveCommand& exte
       enter(DriveMode::kBackOffTurn);
       [[fallthrough]];
     case DriveMode::kBackOffTurn:
-      if (turn_backing(config_.back_off_turn)) return turning;
+      if (turn_backing(config_.back_off_turn, config_.back_off_turn_rate)) return turning;
       enter(DriveMode::kCruise);
       break;
     default:

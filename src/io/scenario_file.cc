@@ -58,6 +58,7 @@ constexpr Range kSupportFraction{.lo = 0, .hi = 1, .open_lo = true};
 constexpr Range kSearchStep{.lo = 0, .hi = 0.2, .open_lo = true};
 constexpr Range kExtremeDescent{.lo = 0, .hi = 0.2};
 constexpr Range kCollisionLag{.lo = 0.002, .hi = 0.05};
+constexpr Range kSkipPatience{.lo = 0.1, .hi = 600};
 constexpr Range kTrialDepth{.lo = 0.01, .hi = 1};  // 1 m: no foothold is ever on trial
 constexpr Range kCliffDrop{.lo = 0.01, .hi = 2};
 constexpr Range kBackOffTurn{.lo = 0, .hi = 3.15};
@@ -359,7 +360,7 @@ TerrainConfig ReadTerrainLevel(const YamlReader& map, TerrainConfig config) {
                   "slope_adaptation", "slope_mode", "obstacle_avoidance", "extreme_situations",
                   "support_fraction", "descent_speed", "search_step", "search_positions",
                   "extreme_descent", "collision_lag", "paused_step_descent_speed", "trial_depth",
-                  "deep_foothold_readings"});
+                  "deep_foothold_readings", "skip_patience"});
   config.support_fraction =
       Checked(map, "support_fraction", kSupportFraction, "", config.support_fraction);
   config.descent_speed = Checked(map, "descent_speed", kLegSpeed, "m/s", config.descent_speed);
@@ -372,6 +373,7 @@ TerrainConfig ReadTerrainLevel(const YamlReader& map, TerrainConfig config) {
       Checked(map, "extreme_descent", kExtremeDescent, "m", config.extreme_descent);
   config.collision_lag = Checked(map, "collision_lag", kCollisionLag, "m", config.collision_lag);
   config.trial_depth = Checked(map, "trial_depth", kTrialDepth, "m", config.trial_depth);
+  config.skip_patience = Checked(map, "skip_patience", kSkipPatience, "s", config.skip_patience);
   // at least the two readings any landing needs
   config.deep_foothold_readings = CheckedInt(
       map, "deep_foothold_readings", 2, kMaxDeepFootholdReadings, config.deep_foothold_readings);

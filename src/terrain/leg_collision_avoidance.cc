@@ -20,6 +20,7 @@ void BeginShift(double lift, double speed, LegTerrainState& state, const Vec3& p
   state.shift_speed = speed;
   state.skip_height = 0.0;
   state.at_highest = false;
+  state.highest_time = 0.0;
   state.mode = LegTerrainMode::kShift;
 }
 
@@ -27,6 +28,7 @@ void ShiftLeg(const LegModel& leg, const JointAngleLevers& levers, const Terrain
               double dt, const Vec3& measured, LegTerrainState& state, JointAngles& q,
               Vec3& p_BF) noexcept {
   const double step = state.shift_speed * dt;
+  if (state.at_highest) state.highest_time += dt;
   // a 2-joint leg: the yaw angle that puts the foot over the goal at the goal's height, found
   // at the move's first tick (the lift and the descent leave the yaw as it is)
   const bool by_yaw = leg.joint_count == 2;
@@ -55,6 +57,10 @@ void ShiftLeg(const LegModel& leg, const JointAngleLevers& levers, const Terrain
   // the foot lags its command along the move: something is in the way
   const double lag = direction.dot(p_BF - measured);
   if (config.leg_collision_avoidance && lag > config.collision_lag) {
+    if (state.at_highest && state.highest_time >= config.skip_patience) {
+      state.mode = LegTerrainMode::kDescend;  // no higher to go: down where it is
+      return;
+    }
     // skip: back off, lift, and go on from there
     const Vec3 back = MoveFoot(leg, levers, -config.skip_back * direction, q, p_BF);
     state.shift_remaining -= direction.dot(back);

@@ -76,8 +76,9 @@ TEST_F(DriveLevelTest, BothWhiskersSlowTheRobotThenMakeItWalkBackForAWhile) {
   EXPECT_EQ(state_.back_offs, 1);
 }
 
-// Then it turns away, still backing, until the odometry says it has turned back_off_turn: right
-// when no single whisker had touched, away from the last one that had.
+// Then it turns away, still backing on an arc (turn back_off_turn_rate: both sides stroke back,
+// the inner one less), until the odometry says it has turned back_off_turn: right when no single
+// whisker had touched, away from the last one that had.
 TEST_F(DriveLevelTest, AfterBackingOffItTurnsAwayUntilTheOdometrySaysSo) {
   for (const bool right_touched_first : {false, true}) {
     state_ = DriveState{};
@@ -97,7 +98,7 @@ TEST_F(DriveLevelTest, AfterBackingOffItTurnsAwayUntilTheOdometrySaysSo) {
       c = Tick(away * 0.001);  // the body turns 1 mrad a tick the way it is told
       if (state_.mode != DriveMode::kBackOffTurn) break;
       EXPECT_LT(c.speed, 0.0);
-      EXPECT_EQ(c.turn, away);
+      EXPECT_EQ(c.turn, away * config_.back_off_turn_rate);
     }
     EXPECT_NEAR(ticks, config_.back_off_turn / 0.001, 2);
     EXPECT_EQ(state_.mode, DriveMode::kCruise);

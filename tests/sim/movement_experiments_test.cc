@@ -184,10 +184,13 @@ TEST(Driving, AtAWallTheWhiskersMakeGenghis2BackOffAndTurnAway) {
 
 // A wall ahead, for the six- and eight-legged robots at three placements: the whiskers turn it
 // away (a single whisker's avoid turn, or both whiskers' back-off, which ends turning away by
-// back_off_turn), by more than 30 degrees in 60 s; its centre stays 15 cm short of the wall,
+// back_off_turn, about 90 degrees), by more than 30 degrees in 60 s (38 to 94 here; a 46
+// degree turn once gave 27 from a start moved by 1 cm and 1.5 degrees, and a turn holding the
+// inner side let hexapod3 reach within 11 cm of the wall at 0.30 m: docs/walking-experiments.md,
+// "Sixteenth session"); its centre stays 15 cm short of the wall,
 // and it does not fall. The 3-joint robots' whiskers reach past their front feet, or the feet
 // meet the wall first and skip up its face (docs/walking-experiments.md). quadruped3, one leg
-// at a time, turns only 18 to 29 degrees in 60 s: not asserted.
+// at a time, turns only 10 to 17 degrees in 60 s: not asserted.
 class WallAhead : public ::testing::TestWithParam<std::tuple<std::string, double>> {};
 
 TEST_P(WallAhead, TheWhiskersTurnTheRobotAway) {

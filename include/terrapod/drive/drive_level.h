@@ -11,9 +11,9 @@
 //   avoid     one whisker touched: the stroke on the other side is shortened for a while, so
 //             the robot turns away from the contact
 //   blocked   both whiskers touch: the speed falls progressively; if it lasts, back off
-//   back off  walk backwards for a while, then (beyond the paper) turn away, still backing,
-//             by back_off_turn as the odometry counts it, toward the side away from the last
-//             single whisker contact (right if there was none), then cruise again. Straight
+//   back off  walk backwards for a while, then (beyond the paper) turn away, still backing on
+//             an arc, by back_off_turn as the odometry counts it, toward the side away from the
+//             last single whisker contact (right if there was none), then cruise again. Straight
 //             back and straight on, a robot facing a wall square meets it again where it was.
 //   cliff     a leading leg's foothold failed repeatedly (its search found no ground, or the
 //             ground it found gave way): a cliff or ground that does not bear weight; or, on a
@@ -38,12 +38,20 @@
 namespace terrapod {
 
 struct DriveConfig {
-  double avoid_turn = 1.0;            // turn command away from a single whisker contact
-  double avoid_hold = 2.0;            // s the turn lasts after the last contact
-  double blocked_slowdown = 0.5;      // 1/s: the speed falls this fast while both whiskers touch
-  double blocked_patience = 1.5;      // s of both whiskers before backing off
-  double back_off_time = 3.0;         // s walking backwards
-  double back_off_turn = 0.8;         // rad turned away after it (0: straight on, the paper's)
+  double avoid_turn = 1.0;        // turn command away from a single whisker contact
+  double avoid_hold = 2.0;        // s the turn lasts after the last contact
+  double blocked_slowdown = 0.5;  // 1/s: the speed falls this fast while both whiskers touch
+  double blocked_patience = 1.5;  // s of both whiskers before backing off
+  double back_off_time = 3.0;     // s walking backwards
+  // rad turned away after it (0: straight on, the paper's). About 90 degrees, as the paper's
+  // cliff reflex turns: the robot then walks along the wall. After 0.8 (46 degrees) it met the
+  // wall again at that angle, where the 3-joint robots' side feet reach it before the whiskers
+  // and skip up its face (one of 45 wall runs turned away only 27 degrees, genghis2 fell in one).
+  double back_off_turn = 1.57;
+  // the turn command of that turn: at 1 the inner side holds (stroke 0), as at a cliff; at 0.5
+  // it strokes back at half, so its legs step too and a foot hooked over the wall's top is lifted
+  // off it (holding, one kept hexapod3 facing a wall 0.30 m ahead until the turn timed out)
+  double back_off_turn_rate = 0.5;
   int cliff_failures = 2;             // failed footholds of leading legs that mean a cliff ...
   double cliff_window = 60.0;         // s: ... within this long of each other
   double cliff_back_distance = 0.10;  // m walked back from a cliff before turning ...

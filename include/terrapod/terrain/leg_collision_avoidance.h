@@ -1,7 +1,8 @@
 // Leg collision avoidance (the paper's third leg positioning mechanism): a leg that meets an
 // obstacle while moving horizontally skips over it: a short move back, a lift by a set amount,
 // and the movement reissued, repeated while the collision persists, up to the leg's highest
-// position.
+// position. Still blocked there after skip_patience, the move ends and the foot is let down
+// where it is (skipping on could lift it no higher).
 //
 // Reads:  the commanded and the measured foot (a blocked leg lags behind its command: its servos
 //         are at their torque limit against the obstacle).

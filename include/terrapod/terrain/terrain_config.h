@@ -60,6 +60,11 @@ struct TerrainConfig {
   double collision_lag = 0.008;
   double skip_back = 0.01;
   double skip_lift = 0.02;
+  // A move still blocked after skip_patience (s) at the leg's highest gives up and lets the foot
+  // down where it is: skipping on could not lift it higher, and the body has had time to rise
+  // (extreme situations). Without it a folded 3-joint leg at its highest, lagging its command
+  // near its joint limits with nothing in the way, skipped for good.
+  double skip_patience = 3.0;
   double shift_speed = 0.05;
   double shift_lift = 0.01;
   // Slope adaptation: how fast the body shift follows the inclinometer (1/s), and the mode.

@@ -41,10 +41,11 @@ struct LegTerrainState {
   // NaN until then).
   Vec3 shift_goal = Vec3::Zero();
   double shift_goal_yaw = std::numeric_limits<double>::quiet_NaN();
-  double skip_height = 0.0;  // m the leg has been lifted by skips in this move
-  int skips = 0;             // skipping manoeuvres, since the start
-  bool at_highest = false;   // a skip found the leg as high as it goes
-  bool stepping = false;     // the move is a step of the movement level, until the foot is down
+  double skip_height = 0.0;   // m the leg has been lifted by skips in this move
+  int skips = 0;              // skipping manoeuvres, since the start
+  bool at_highest = false;    // a skip found the leg as high as it goes
+  double highest_time = 0.0;  // s the move has been at the leg's highest
+  bool stepping = false;      // the move is a step of the movement level, until the foot is down
   // body frame: the foothold the step left, kept where that ground is as the body moves on, so
   // a step that finds no ground can be undone onto ground known to bear the foot
   Vec3 step_origin = Vec3::Zero();

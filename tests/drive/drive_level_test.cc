@@ -76,6 +76,34 @@ TEST_F(DriveLevelTest, BothWhiskersSlowTheRobotThenMakeItWalkBackForAWhile) {
   EXPECT_EQ(state_.back_offs, 1);
 }
 
+// Blocked, a whisker that slips off the wall for a moment (one still touching) keeps it
+// blocked: the patience is not restarted, and the back-off comes when it would have, turning away
+// from the side that stayed in contact. With none touching it is no longer blocked.
+TEST_F(DriveLevelTest, BlockedAWhiskerSlippingOffForAMomentDoesNotRestartThePatience) {
+  frame_.whisker = {true, true};
+  double t = 0.0;
+  for (; t < 1.0; t += kDt) Tick();
+  frame_.whisker = {false, true};  // the left one slips off
+  for (; t < 1.3; t += kDt) {
+    Tick();
+    EXPECT_EQ(state_.mode, DriveMode::kBlocked);
+  }
+  frame_.whisker = {true, true};
+  DriveCommand c = Tick();
+  for (t += kDt; c.speed > 0.0 && t < 10.0; t += kDt) c = Tick();
+  EXPECT_NEAR(t, config_.blocked_patience, 2 * kDt);
+  EXPECT_EQ(state_.mode, DriveMode::kBackOff);
+  EXPECT_EQ(state_.avoid_turns, 0);
+  EXPECT_EQ(state_.avoid_sign, 1.0);  // away from the right whisker, the one that stayed
+
+  state_ = DriveState{};
+  frame_.whisker = {true, true};
+  for (t = 0.0; t < 1.0; t += kDt) Tick();
+  frame_.whisker = {false, false};
+  Tick();
+  EXPECT_NE(state_.mode, DriveMode::kBlocked);
+}
+
 // Then it turns away, still backing on an arc (turn back_off_turn_rate: both sides stroke back,
 // the inner one less), until the odometry says it has turned back_off_turn: right when no single
 // whisker had touched, away from the last one that had.

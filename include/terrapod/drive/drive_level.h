@@ -10,7 +10,8 @@
 //   cruise    the external command, unchanged: by default straight ahead at full speed
 //   avoid     one whisker touched: the stroke on the other side is shortened for a while, so
 //             the robot turns away from the contact
-//   blocked   both whiskers touch: the speed falls progressively; if it lasts, back off
+//   blocked   both whiskers touch: the speed falls progressively; if it lasts, back off. One
+//             still touching keeps it blocked (a whisker slips off a wall for a moment)
 //   back off  walk backwards for a while, then (beyond the paper) turn away, still backing on
 //             an arc, by back_off_turn as the odometry counts it, toward the side away from the
 //             last single whisker contact (right if there was none), then cruise again. Straight

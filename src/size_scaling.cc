@@ -47,4 +47,10 @@ void FitStrokeToReach(const RobotModel& robot, MovementConfig& movement) {
   movement.stroke = std::min(movement.stroke, kStrokeReachFraction * StrokeReach(robot));
 }
 
+void FitDefaultsToRobot(const RobotModel& robot, BalanceConfig& posture, TerrainConfig& terrain,
+                        MovementConfig& movement, DriveConfig& drive) {
+  ScaleLengthsAndSpeeds(SizeScale(robot), posture, terrain, movement, drive);
+  FitStrokeToReach(robot, movement);
+}
+
 }  // namespace terrapod

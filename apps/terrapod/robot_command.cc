@@ -77,8 +77,7 @@ void AddRobotCommand(CLI::App& app) {
     TerrainConfig terrain;
     MovementConfig movement;
     DriveConfig drive;
-    ScaleLengthsAndSpeeds(scale, posture, terrain, movement, drive);
-    FitStrokeToReach(robot, movement);
+    FitDefaultsToRobot(robot, posture, terrain, movement, drive);
     // how the controller walks it: the robot file's walking defaults, or the controller's own
     const WalkingDefaults& w = robot.walking;
     const auto from = [](const std::optional<double>& v) { return v ? " (robot file)" : ""; };

@@ -45,4 +45,8 @@ void ScaleLengthsAndSpeeds(double scale, BalanceConfig& posture, TerrainConfig& 
 inline constexpr double kStrokeReachFraction = 0.8;  // a margin for the body's sway as it walks
 void FitStrokeToReach(const RobotModel& robot, MovementConfig& movement);
 
+// Both, for `robot`: its defaults scaled by SizeScale, and the stroke kept within its reach.
+void FitDefaultsToRobot(const RobotModel& robot, BalanceConfig& posture, TerrainConfig& terrain,
+                        MovementConfig& movement, DriveConfig& drive);
+
 }  // namespace terrapod

@@ -153,8 +153,8 @@ DriveCommand DriveLevel::Step(const SensorFrame& frame, const DriveCommand& exte
   // whiskers: both is an obstacle straight ahead, one is an obstacle on that side. Blocked, one
   // still touching keeps it blocked: a whisker that slips off the wall for a moment would
   // otherwise restart the patience while the front feet climb the wall's face.
-  if (state.mode == DriveMode::kBlocked && left != right) state.avoid_sign = left ? -1.0 : 1.0;
   if ((left && right) || (state.mode == DriveMode::kBlocked && (left || right))) {
+    if (left != right) state.avoid_sign = left ? -1.0 : 1.0;  // away from the one still touching
     if (state.mode != DriveMode::kBlocked) {
       enter(DriveMode::kBlocked);
       state.avoid_left = 0.0;  // the back-off's turn takes over from a single whisker's

@@ -586,9 +586,8 @@ Scenario ParseScenarioYaml(const std::string& text, const std::string& file_name
   // the controller's defaults scaled to the robot's size (the stroke within its reach), then the
   // robot's own walking defaults, in a scenario that walks; the scenario's own keys below
   // override both
-  ScaleLengthsAndSpeeds(SizeScale(robot), scenario.posture_level, scenario.terrain_level,
-                        scenario.movement, scenario.drive_level);
-  FitStrokeToReach(robot, scenario.movement);
+  FitDefaultsToRobot(robot, scenario.posture_level, scenario.terrain_level, scenario.movement,
+                     scenario.drive_level);
   if (scenario.levels.movement) ApplyWalkingDefaults(robot.walking, scenario);
   const YamlReader terrain = root["terrain"];
   if (terrain.present()) {

@@ -15,7 +15,7 @@ terrapod_test(model_tests unit model/leg_kinematics_test.cc model/robot_model_te
 terrapod_test(posture_tests unit posture/rigid_transform_test.cc posture/posture_distance_test.cc
   posture/optimal_posture_test.cc posture/balances_test.cc posture/two_joint_balances_test.cc)
 terrapod_test(io_tests unit io/robot_file_test.cc io/scenario_file_test.cc
-  io/gait_diagram_test.cc io/sensing_report_test.cc)
+  io/gait_diagram_test.cc io/sensing_report_test.cc io/scenario_sweep_test.cc)
 terrapod_test(terrain_tests unit terrain/foothold_search_test.cc terrain/foothold_trial_test.cc
               terrain/deep_foothold_test.cc terrain/shift_landing_test.cc
               terrain/leg_collision_avoidance_test.cc)
@@ -58,10 +58,17 @@ set_tests_properties(cli.sensing_rejects.missing-log PROPERTIES LABELS scenario)
 add_test(NAME cli.robot.prints_size_scale COMMAND $<TARGET_FILE:terrapod> robot hexapod3-small)
 set_tests_properties(cli.robot.prints_size_scale PROPERTIES LABELS scenario
   PASS_REGULAR_EXPRESSION "every foot reaches 4.4 cm ahead of and behind its reference foot\nsize: stands 5.0 cm high, outside the 8 to 10 cm [^\n]* scaled by 0.625\nwalking: stroke 3.5 cm, balances' foot speed up to 0.0312 m/s, steps lifted 1.6 cm at 0.156 m/s")
+add_test(NAME cli.sweep_rejects.bad-set
+  COMMAND ${expect} "--set: expected KEY=VALUE" $<TARGET_FILE:terrapod> sweep stand-flat --set seed
+  --out ${CMAKE_CURRENT_BINARY_DIR}/sweep-bad)
+add_test(NAME cli.sweep_rejects.out-of-range
+  COMMAND ${expect} "terrain[0].depth" $<TARGET_FILE:terrapod> sweep
+  terrain-adaptation/hole-8cm-under-leg-genghis2 --set terrain.0.depth=-1
+  --out ${CMAKE_CURRENT_BINARY_DIR}/sweep-bad)
 add_test(NAME cli.posture_rejects.bad-robot
   COMMAND ${expect} "nosuch" $<TARGET_FILE:terrapod> posture nosuch)
 set_tests_properties(cli.run_rejects.robot-walking cli.run_rejects.missing-file
-  cli.run_rejects.unwritable-json
+  cli.run_rejects.unwritable-json cli.sweep_rejects.bad-set cli.sweep_rejects.out-of-range
   cli.posture_rejects.bad-robot PROPERTIES LABELS scenario)
 
 # terrapod bench on a three-scenario course: the outputs exist and agree, whatever the job count.

@@ -16,6 +16,7 @@ void AddSensingCommand(CLI::App& app);
 void AddBenchCommand(CLI::App& app);
 void AddViewCommand(CLI::App& app);
 void AddRecordCommand(CLI::App& app);
+void AddSweepCommand(CLI::App& app);
 
 // The command line as main() received it (`record` runs itself again under xvfb-run with it).
 const std::vector<std::string>& CommandLine();

@@ -77,7 +77,9 @@ TEST_P(TerrainAdaptation, OverAHoleTooDeepTheLegSearchesAndTheRobotStaysUp) {
   EXPECT_GT(o.clearance_at_end, 0.02);
 }
 
-// genghis2, one leg over an 8 cm deep hole: about the deepest its legs reach.
+// genghis2, one leg over an 8 cm deep hole: about the deepest its legs reach. Its foot does not
+// reach the bottom: it ends pressed against the hole's inner wall 2.5 cm above it, the leg near
+// straight down, held by friction (docs/walking-experiments.md, "Seventeenth session").
 TEST(TerrainAdaptationGenghis2, OneLegOverAnEightCentimetreHoleSettlesOnAllFeet) {
   ExpectSettledOnAllFeet(RunExperiment("hole-8cm-under-leg-genghis2"), 15.0);
 }

@@ -20,8 +20,10 @@ nlohmann::json ToJson(const RunResult& r) {
   const RunMetrics& m = r.metrics;
   nlohmann::json steps = nlohmann::json::array();
   nlohmann::json failures = nlohmann::json::array(), skips = nlohmann::json::array();
+  nlohmann::json searches = nlohmann::json::array();
   for (int i = 0; i < m.leg_count; ++i) {
     steps.push_back(m.steps[i]);
+    searches.push_back(m.foothold_searches[i]);
     failures.push_back(m.foothold_failures[i]);
     skips.push_back(m.skips[i]);
   }
@@ -45,6 +47,7 @@ nlohmann::json ToJson(const RunResult& r) {
       {"yaw_change_deg", m.yaw_change * 180.0 / M_PI},
       {"mean_yaw_rate_deg_s", m.mean_yaw_rate * 180.0 / M_PI},
       {"steps", steps},
+      {"foothold_searches", searches},
       {"foothold_failures", failures},
       {"skips", skips},
       {"rule1_violations", m.rule1_violations},
@@ -52,6 +55,8 @@ nlohmann::json ToJson(const RunResult& r) {
       {"min_stability_margin", margin},
       {"all_feet_contact_time", OrNull(m.all_feet_contact_time)},
       {"settled_time", OrNull(m.settled_time)},
+      {"feet_down_at_end", m.feet_down_at_end},
+      {"clearance_at_end", m.clearance_at_end},
       {"joint_limit_hits", m.joint_limit_hits},
       {"direction_inversions", m.direction_inversions},
       {"perf",

@@ -127,6 +127,8 @@ void MetricsRecorder::Record(const World& world, const ControllerState& state, d
     const mjtNum* f = d->site_xpos + 3 * world.leg(i).foot_site;
     support.emplace_back(f[0], f[1]);
   }
+  metrics_.feet_down_at_end = feet_down;
+  metrics_.clearance_at_end = p[2] - robot.body.size.z() / 2 - world.terrain().Height(p[0], p[1]);
   if (feet_down == robot.leg_count && !metrics_.all_feet_contact_time) {
     metrics_.all_feet_contact_time = t;
   }
@@ -226,6 +228,7 @@ void MetricsRecorder::Record(const World& world, const ControllerState& state, d
   }
   metrics_.steps = state.steps;
   for (int i = 0; i < robot.leg_count; ++i) {
+    metrics_.foothold_searches[i] = state.terrain.legs[i].searches;
     metrics_.foothold_failures[i] = state.terrain.legs[i].foothold_failures;
     metrics_.skips[i] = state.terrain.legs[i].skips;
   }

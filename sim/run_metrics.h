@@ -25,6 +25,7 @@ struct RunMetrics {
   double yaw_change = 0.0;  // rad, unwrapped
   double mean_yaw_rate = 0.0;
   std::array<int, kMaxLegs> steps{};
+  std::array<int, kMaxLegs> foothold_searches{};  // foothold searches begun
   std::array<int, kMaxLegs> foothold_failures{};  // searches that found no ground, failed trials
   std::array<int, kMaxLegs> skips{};              // skipping manoeuvres over obstacles
   int leg_count = 0;
@@ -37,6 +38,10 @@ struct RunMetrics {
   std::optional<double> all_feet_contact_time;
   // when the robot had settled after its release: every foot down for kSettleTime together
   std::optional<double> settled_time;
+  // the last tick's: the feet on the ground, and the underside of the body above the ground
+  // below its centre (m; what the terrain-adaptation experiments ask of the end)
+  int feet_down_at_end = 0;
+  double clearance_at_end = 0.0;
   int joint_limit_hits = 0;
   int direction_inversions = 0;
 };

@@ -26,6 +26,7 @@ void BeginSearch(const LegModel& leg, const TerrainConfig& config, LegTerrainSta
                  const Vec3& p_BF) noexcept {
   state.search_origin = p_BF;
   state.search_index = 0;
+  ++state.searches;
   NextSearchPosition(leg, config, state);
 }
 

@@ -13,11 +13,11 @@
 namespace terrapod::sim {
 namespace {
 
+// A run's result (the terrain-adaptation measures are in it: feet_down_at_end,
+// clearance_at_end, foothold_searches, as `terrapod bench` reports them for variants) and where
+// leg 1's foot ended.
 struct Outcome {
   RunResult result;
-  int feet_down_at_end = 0;
-  double clearance_at_end = 0.0;  // underside of the body above the ground below it, m
-  bool leg1_searched = false;
   Eigen::Vector3d leg1_foot = Eigen::Vector3d::Zero();  // world frame, at the end
 };
 
@@ -26,12 +26,6 @@ Outcome RunExperiment(const std::string& name) {
                                              "/scenarios/terrain-adaptation/" + name + ".yaml");
   Outcome o;
   o.result = RunScenario(scenario, [&](const TickView& tick) {
-    o.feet_down_at_end = 0;
-    for (bool on : tick.feet_down) o.feet_down_at_end += on;
-    const mjtNum* p = tick.world.data()->xpos + 3 * tick.world.torso_body();
-    o.clearance_at_end =
-        p[2] - tick.world.robot().body.size.z() / 2 - tick.world.terrain().Height(p[0], p[1]);
-    o.leg1_searched |= tick.state.phase[0] == LegPhase::kSearch;
     const mjtNum* foot = tick.world.data()->site_xpos + 3 * tick.world.leg(0).foot_site;
     o.leg1_foot = Eigen::Vector3d(foot[0], foot[1], foot[2]);
   });
@@ -46,8 +40,8 @@ void ExpectSettledOnAllFeet(const Outcome& o, double within) {
   EXPECT_FALSE(m.fell);
   ASSERT_TRUE(m.settled_time.has_value()) << "never had every foot down for 1 s";
   EXPECT_LT(*m.settled_time, within);
-  EXPECT_EQ(o.feet_down_at_end, m.leg_count);
-  EXPECT_GT(o.clearance_at_end, 0.02);  // up on its legs
+  EXPECT_EQ(m.feet_down_at_end, m.leg_count);
+  EXPECT_GT(m.clearance_at_end, 0.02);  // up on its legs
   ASSERT_TRUE(m.min_stability_margin.has_value());
   EXPECT_GT(*m.min_stability_margin, 0.05);
 }
@@ -73,8 +67,8 @@ TEST_P(TerrainAdaptation, OneLegOnAThirteenCentimetreStepSettlesOnAllFeet) {
 TEST_P(TerrainAdaptation, OverAHoleTooDeepTheLegSearchesAndTheRobotStaysUp) {
   const Outcome o = RunExperiment("deep-hole-" + GetParam());
   EXPECT_FALSE(o.result.metrics.fell);
-  EXPECT_TRUE(o.leg1_searched);
-  EXPECT_GT(o.clearance_at_end, 0.02);
+  EXPECT_GE(o.result.metrics.foothold_searches[0], 1);
+  EXPECT_GT(o.result.metrics.clearance_at_end, 0.02);
 }
 
 // genghis2, one leg over an 8 cm deep hole: about the deepest its legs reach. Its foot does not
@@ -98,7 +92,7 @@ TEST_P(BoxPush, ALegPushedIntoABoxSkipsOverIt) {
   EXPECT_FALSE(o.result.metrics.fell);
   EXPECT_GE(o.result.metrics.skips[0], 1);
   EXPECT_GT(o.leg1_foot.x(), box.center.x() - box.size.x() / 2);
-  EXPECT_GT(o.clearance_at_end, 0.02);
+  EXPECT_GT(o.result.metrics.clearance_at_end, 0.02);
 }
 
 INSTANTIATE_TEST_SUITE_P(Placements, BoxPush,
@@ -114,7 +108,7 @@ TEST(TerrainAdaptationHexapod3, APushedLegEndsOnTheFarSideOfTheBoxOnTheGround) {
   const Outcome o = RunExperiment("box-push-hexapod3");
   EXPECT_GT(o.leg1_foot.x(), 0.26 + 0.005);  // the box ends at x = 0.26
   EXPECT_LT(o.leg1_foot.z(), 0.02);          // on the ground, not on the box
-  EXPECT_EQ(o.feet_down_at_end, o.result.metrics.leg_count);
+  EXPECT_EQ(o.result.metrics.feet_down_at_end, o.result.metrics.leg_count);
 }
 
 // How far below the underside of the body a foot reaches: the deepest hole under one leg the
@@ -155,8 +149,8 @@ TEST(TerrainAdaptationGeometry, Genghis2ReachesEightCentimetresBelowItsBellyHexa
 TEST(TerrainAdaptationGenghis2, OverAThirteenCentimetreHoleTheLegSearchesAndTheRobotStaysUp) {
   const Outcome o = RunExperiment("hole-under-leg-genghis2");
   EXPECT_FALSE(o.result.metrics.fell);
-  EXPECT_TRUE(o.leg1_searched);
-  EXPECT_GT(o.clearance_at_end, 0.02);
+  EXPECT_GE(o.result.metrics.foothold_searches[0], 1);
+  EXPECT_GT(o.result.metrics.clearance_at_end, 0.02);
 }
 
 // One leg over a 13 cm deep hole (hexapod3; genghis2's legs cannot reach that deep, see
@@ -205,13 +199,13 @@ TEST(TerrainAdaptationGenghis2, FootSwitchesSettleSoonerThanLoadSensing) {
 TEST(TerrainAdaptationHexapod3, ABellyContactRaisesTheBodyOffTheObstacle) {
   const Outcome on = RunExperiment("belly-box-on-hexapod3");
   const Outcome off = RunExperiment("belly-box-off-hexapod3");
-  RecordProperty("clearance_on_mm", std::to_string(on.clearance_at_end * 1000));
-  RecordProperty("clearance_off_mm", std::to_string(off.clearance_at_end * 1000));
+  RecordProperty("clearance_on_mm", std::to_string(on.result.metrics.clearance_at_end * 1000));
+  RecordProperty("clearance_off_mm", std::to_string(off.result.metrics.clearance_at_end * 1000));
   EXPECT_TRUE(on.result.metrics.settled_time.has_value());
   // the belly off the block with obstacle avoidance (3 mm when written), resting on it without
   // (its feet touch the ground too, but the block carries the body)
-  EXPECT_GT(on.clearance_at_end, 0.0015);
-  EXPECT_LT(off.clearance_at_end, 0.0005);
+  EXPECT_GT(on.result.metrics.clearance_at_end, 0.0015);
+  EXPECT_LT(off.result.metrics.clearance_at_end, 0.0005);
   EXPECT_FALSE(on.result.metrics.fell);
 }
 

@@ -99,6 +99,7 @@ TEST_P(FootholdSearch, AFootStoppedAtEveryPositionEndsTheSearchAsFailed) {
   }
   EXPECT_EQ(s.state.mode, LegTerrainMode::kFailed);
   EXPECT_EQ(s.state.foothold_failures, 1);
+  EXPECT_EQ(s.state.searches, 1);  // one search, of every position
 }
 
 INSTANTIATE_TEST_SUITE_P(Robots, FootholdSearch, ::testing::Values("genghis2", "hexapod3"));

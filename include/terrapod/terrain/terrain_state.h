@@ -28,6 +28,7 @@ struct LegTerrainState {
   Vec3 search_origin = Vec3::Zero();    // body frame: where the foot hung when the search began
   Vec3 search_target = Vec3::Zero();    // body frame: the position being moved to
   int foothold_failures = 0;            // searches that found no ground and failed trials, so far
+  int searches = 0;                     // foothold searches begun, so far
   // a horizontal move (kShift): its direction (body frame), the distance still to go, and the
   // height the foot travels at
   Vec3 shift_direction = Vec3::Zero();

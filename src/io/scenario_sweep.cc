@@ -25,8 +25,10 @@ std::vector<std::string> Split(const std::string& text, char separator) {
   }
 }
 
+// a list index as typed: digits only, and few enough to be a list's
 bool IsIndex(const std::string& part) {
-  return !part.empty() && part.find_first_not_of("0123456789") == std::string::npos;
+  return !part.empty() && part.size() <= 6 &&
+         part.find_first_not_of("0123456789") == std::string::npos;
 }
 
 // Sets the field at the dotted path `key` of `root` to the scalar `value`.

@@ -69,6 +69,10 @@ TEST(ScenarioSweep, AnIndexPastTheListIsRefusedNamingTheField) {
     EXPECT_NE(std::string(e.what()).find("terrain.2: expected an index below 1"), std::string::npos)
         << e.what();
   }
+  // too long to be an index at all: bad input too, not an internal failure
+  EXPECT_THROW(WriteScenarioSweep(file, {{"terrain.99999999999999999999.depth", {"0.05"}}},
+                                  FreshDir("sweep-index-out")),
+               InputError);
 }
 
 TEST(ScenarioSweep, AValueTheScenarioRefusesNamesTheVariantAndLeavesNoFile) {

@@ -4,18 +4,14 @@
 #include <sstream>
 
 #include "input_file.h"
+#include "split_fields.h"
 #include "terrapod/io/input_error.h"
 
 namespace terrapod {
 namespace {
 
 std::vector<std::string> SplitCsv(const std::string& line) {
-  std::vector<std::string> cells;
-  std::stringstream in(line);
-  std::string cell;
-  while (std::getline(in, cell, ',')) cells.push_back(cell);
-  if (!line.empty() && line.back() == ',') cells.emplace_back();
-  return cells;
+  return line.empty() ? std::vector<std::string>{} : SplitFields(line, ',');
 }
 
 }  // namespace

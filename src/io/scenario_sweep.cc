@@ -6,6 +6,7 @@
 #include <fstream>
 
 #include "input_file.h"
+#include "split_fields.h"
 #include "terrapod/io/input_error.h"
 #include "terrapod/io/scenario_file.h"
 
@@ -13,17 +14,6 @@ namespace terrapod {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::vector<std::string> Split(const std::string& text, char separator) {
-  std::vector<std::string> parts;
-  std::size_t begin = 0;
-  for (;;) {
-    const std::size_t end = text.find(separator, begin);
-    parts.push_back(text.substr(begin, end - begin));
-    if (end == std::string::npos) return parts;
-    begin = end + 1;
-  }
-}
 
 // a list index as typed: digits only, and few enough to be a list's
 bool IsIndex(const std::string& part) {
@@ -34,7 +24,7 @@ bool IsIndex(const std::string& part) {
 // Sets the field at the dotted path `key` of `root` to the scalar `value`.
 void SetField(YAML::Node root, const std::string& file, const std::string& key,
               const std::string& value) {
-  const std::vector<std::string> parts = Split(key, '.');
+  const std::vector<std::string> parts = SplitFields(key, '.');
   YAML::Node node = root;
   std::string so_far;  // the path down to this part, for a message
   for (std::size_t k = 0; k < parts.size(); ++k) {
@@ -77,7 +67,7 @@ SweepAxis ParseSweepAxis(const std::string& option, const std::string& spec) {
   SweepAxis axis;
   if (eq != std::string::npos) {
     axis.key = spec.substr(0, eq);
-    axis.values = Split(spec.substr(eq + 1), ',');
+    axis.values = SplitFields(spec.substr(eq + 1), ',');
   }
   bool empty_value = axis.values.empty();
   for (const std::string& v : axis.values) empty_value |= v.empty();
@@ -91,13 +81,10 @@ SweepAxis ParseSweepAxis(const std::string& option, const std::string& spec) {
 std::vector<std::string> WriteScenarioSweep(const std::string& scenario_file,
                                             const std::vector<SweepAxis>& axes,
                                             const std::string& out_dir) {
-  LoadScenarioFile(scenario_file);  // the original must be good: its errors name it
-  YAML::Node root;
-  try {
-    root = YAML::Load(ReadInputFile(scenario_file));
-  } catch (const YAML::Exception& e) {
-    throw InputError(scenario_file + ": " + e.what());
-  }
+  // the original must be good: its errors name it (and it then parses as YAML)
+  const std::string text = ReadInputFile(scenario_file);
+  ParseScenarioYaml(text, scenario_file, fs::path(scenario_file).parent_path().string());
+  YAML::Node root = YAML::Load(text);
   // a robot given as a file is found relative to the scenario's folder: keep pointing at it
   const std::string robot = root["robot"] ? root["robot"].as<std::string>() : "";
   const fs::path robot_path = fs::path(scenario_file).parent_path() / robot;

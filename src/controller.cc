@@ -106,10 +106,21 @@ JointTargets Controller::Step(const SensorFrame& frame, const DriveCommand& comm
   }
   if (config_.levels.posture && dt > 0.0) {
     // a stepping foot's height says nothing of the ground until it lands: it does not count,
-    // so a step neither pumps the body up and down nor, over a void, tips the body toward it
+    // so a step neither pumps the body up and down nor, over a void, tips the body toward it.
+    // Nor does that of a foot being lowered to find the ground while it is above its reference
+    // height: counted, it would ask the body to come up toward it, which only the supporting
+    // feet can do, lifting it farther off the ground (the release onto a slope pitched the
+    // body 29 degrees nose up with the front feet hanging). Below its reference it counts, so
+    // the body comes down toward a foot that cannot reach the ground.
     LegMask height_free{};
     for (int i = 0; i < robot_.leg_count; ++i) {
-      height_free[i] = state_.terrain.legs[i].stepping && !state_.supporting[i];
+      const LegTerrainState& leg = state_.terrain.legs[i];
+      const bool lowering = leg.mode == LegTerrainMode::kDescend ||
+                            leg.mode == LegTerrainMode::kSearch ||
+                            leg.mode == LegTerrainMode::kFailed;
+      height_free[i] = !state_.supporting[i] &&
+                       (leg.stepping || (lowering && state_.command.feet.p_BF[i].z() >
+                                                         balances_.reference().p_BF[i].z()));
     }
     state_.last_balance =
         balances_.Step(state_.command, state_.posture_bias, state_.supporting, dt, height_free);

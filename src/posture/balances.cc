@@ -17,6 +17,20 @@ Vec3 RestrictedDisplacement(const Vec6& step, const Vec3& p, const Vec3& r, bool
               step[kZ] + r.y() * step[kPsi] - lever_z * step[kTheta]);
 }
 
+// How much of the pitch joint's foot motion is vertical: near 0 when the leg stands straight
+// down, where that joint can neither raise the body nor read the leg's load
+double PitchLeverVerticalShare(const LegModel& leg, const JointAngles& q) {
+  const Vec3 lever = FootJacobian(leg, q).col(1);
+  const double norm = lever.norm();
+  return norm > 0.0 ? std::abs(lever.z()) / norm : 1.0;
+}
+
+// The joint-angle balances take no 2-joint leg further toward vertical once it is within about
+// 11 degrees of it (sin 11 degrees): there its load can no longer be read (a tenth of the lever
+// at 6 degrees, so friction swamps the reading) and it holds the body up by friction alone. It
+// costs 2 mm of reach (docs/walking-experiments.md, "Eighteenth session").
+constexpr double kMinPitchLeverVerticalShare = 0.19;
+
 }  // namespace
 
 Balances::Balances(const RobotModel& robot, const BalanceConfig& config)
@@ -160,6 +174,11 @@ bool Balances::Apply(const PostureCommand& from, const Vec6& step, const LegMask
         q[1] += levers_[i].sign_beta * d.z() / levers_[i].l_beta;
         JointAngles limited = q;
         if (ClampToJointLimits(leg, limited)) return false;
+        const double share = PitchLeverVerticalShare(leg, q);
+        if (share < kMinPitchLeverVerticalShare &&
+            share < PitchLeverVerticalShare(leg, from.q[i])) {
+          return false;
+        }
         foot = ForwardKinematics(leg, q);
         break;
       }

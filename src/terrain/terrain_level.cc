@@ -12,6 +12,7 @@
 namespace terrapod {
 namespace {
 constexpr int kConfirmingReadings = 2;
+constexpr int kSwitchOpenReadings = 3;
 }  // namespace
 
 TerrainLevel::TerrainLevel(const RobotModel& robot, const TerrainConfig& config)
@@ -45,8 +46,15 @@ Vec6 TerrainLevel::Step(const SensorFrame& frame, double dt, PostureCommand& com
       s.loaded_readings = 0;  // a moving leg's readings are not counted
     } else if (reading != Support::kUnknown) {
       s.loaded_readings = reading == Support::kLoaded ? s.loaded_readings + 1 : 0;
+      s.unloaded_readings = reading == Support::kUnloaded ? s.unloaded_readings + 1 : 0;
     }
     s.support = reading;
+    // a foot switch chatters as a supporting foot rocks on the ground: the foot is taken off it
+    // only when the switch stays open for a few ticks in a row
+    if (frame.has_foot_contacts && reading == Support::kUnloaded &&
+        s.mode == LegTerrainMode::kSupport && s.unloaded_readings < kSwitchOpenReadings) {
+      s.support = Support::kLoaded;
+    }
     if (reading == Support::kLoaded && s.mode != LegTerrainMode::kSupport &&
         s.loaded_readings < confirming) {
       s.support = Support::kUnknown;  // hold still and read again

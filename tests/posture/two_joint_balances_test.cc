@@ -128,6 +128,42 @@ TEST_P(TwoJointBalances, DeformThePolygonByAStatedBound) {
   EXPECT_LT(worst, config_.method == BalanceMethod::kJointAngles ? 0.04 : 0.06);
 }
 
+// A 2-joint leg near straight down can neither raise the body (its pitch servo's lever on a
+// vertical force is almost nil) nor read its load: no gesture takes it further toward vertical
+// once its pitch lever is within about 11 degrees of horizontal. Every leg at -82 degrees (8
+// off vertical) and a bias asking the body 5 cm up, beyond what straight legs give: no leg
+// goes lower (without the bound they end at the joint limit, -100); a bias asking the body down
+// is answered, and at the reference pitch one asking it up is.
+TEST(TwoJointBalancesNearVertical, NoGestureTakesALegFurtherTowardVertical) {
+  const RobotModel robot = ShippedRobot("genghis2");
+  const Balances balances(robot, BalanceConfig{});
+  const auto body_z_after = [&](double pitch_deg, double bias_z, double& lowest_pitch) {
+    std::array<JointAngles, kMaxLegs> q{};
+    for (int i = 0; i < robot.leg_count; ++i) {
+      q[i] = robot.legs[i].q_reference;
+      q[i][1] = pitch_deg * M_PI / 180.0;
+    }
+    PostureCommand command = testing::CommandFromAngles(robot, q);
+    const Posture initial = command.feet;
+    Vec6 bias = Vec6::Zero();
+    bias[kZ] = bias_z;
+    lowest_pitch = q[0][1];
+    for (int tick = 0; tick < 3000; ++tick) {
+      balances.Step(command, bias, AllLegs(robot), kDt);
+      for (int i = 0; i < robot.leg_count; ++i) {
+        lowest_pitch = std::min(lowest_pitch, command.q[i][1]);
+      }
+    }
+    return testing::BodyPoseInWorld(initial, command.feet)[kZ];
+  };
+  double lowest = 0.0;
+  body_z_after(-82.0, 0.05, lowest);  // a target beyond straight down
+  EXPECT_GE(lowest, -82.0 * M_PI / 180.0 - 1e-9);
+  EXPECT_LT(body_z_after(-82.0, -0.01, lowest), -0.005);  // away from vertical: allowed
+  const double reference_deg = robot.legs[0].q_reference[1] * 180.0 / M_PI;
+  EXPECT_GT(body_z_after(reference_deg, 0.01, lowest), 0.005);
+}
+
 INSTANTIATE_TEST_SUITE_P(Variants, TwoJointBalances,
                          ::testing::Combine(::testing::Values(BalanceMethod::kJointAngles,
                                                               BalanceMethod::kCartesianXZ),

@@ -23,6 +23,7 @@ struct LegTerrainState {
   LegTerrainMode mode = LegTerrainMode::kSupport;
   Support support = Support::kUnknown;  // the last reading, as the level uses it
   int loaded_readings = 0;              // consecutive valid readings of a loaded foot
+  int unloaded_readings = 0;            // consecutive valid readings of an unloaded foot
   int search_index = 0;                 // exploratory positions tried in this search
   bool searching = false;               // a descent that is part of a foothold search
   Vec3 search_origin = Vec3::Zero();    // body frame: where the foot hung when the search began

@@ -69,6 +69,6 @@ neighbour_ring: [1, 3, 5, 6, 4, 2]
 # size): 3.8 cm, as its yaw joints allow 4.8 cm either way.
 # scenarios/walking: smooth ground 2.92 cm/s (the paper: about 5), turning on the spot 8.0 deg/s
 # (the paper: about 8), no Rule 1 tick in either. On its 47 course set-ups from 3 starts each,
-# 81 of 141 goals and 2 falls (docs/walking-experiments.md, "Twelfth session" and "Fifteenth
-# session").
+# 89 of 141 goals and 5 falls, 4 of them on 6 cm rough ground (docs/walking-experiments.md,
+# "Twelfth session", "Fifteenth session" and "Eighteenth session").
 walking: {max_foot_speed: 0.12, step_speed: 0.15, paused_step_descent_speed: 0.15}

@@ -75,6 +75,40 @@ TEST(Controller, LevelsNotBuiltYetOrWithoutTheirLevelBelowAreRefused) {
   EXPECT_THROW(Controller(ShippedRobot("hexapod3"), movement_alone), std::invalid_argument);
 }
 
+// A foot being lowered to find the ground does not pull the body up toward it while it is above
+// its reference height: with leg 1 hanging 3 cm up (its switch open) and the other five feet
+// down, the five stay within half a millimetre of their reference heights in the body frame while
+// it comes down. Counted, it would ask the body to rise toward it, which only the five can do,
+// by pushing down (2.9 mm).
+TEST(Controller, AFootLoweredFromAboveItsReferenceHeightDoesNotPullTheBodyUp) {
+  const RobotModel robot = ShippedRobot("hexapod3");
+  ControllerConfig config;
+  config.levels.terrain = true;
+  Controller controller(robot, config);
+  const Posture reference = ReferencePosture(robot);
+  std::array<JointAngles, kMaxLegs> q{};
+  for (int i = 0; i < robot.leg_count; ++i) q[i] = robot.legs[i].q_reference;
+  q[0] = InverseKinematics(robot.legs[0], reference.p_BF[0] + Vec3(0, 0, 0.03)).q;
+  SensorFrame frame = FrameFromAngles(robot, q);
+  frame.has_foot_contacts = true;
+  for (int i = 1; i < robot.leg_count; ++i) frame.foot_contact[i] = true;
+  double worst = 0.0;  // the supporting feet's largest mean height change, body frame
+  int ticks_above = 0;
+  for (int tick = 0; tick < 200; ++tick) {
+    frame.q = controller.Step(frame, DriveCommand{}, 0.01).q;
+    if (ForwardKinematics(robot.legs[0], frame.q[0]).z() <= reference.p_BF[0].z()) break;
+    ++ticks_above;
+    double mean = 0.0;
+    for (int i = 1; i < robot.leg_count; ++i) {
+      mean += ForwardKinematics(robot.legs[i], frame.q[i]).z() - reference.p_BF[i].z();
+    }
+    worst = std::max(worst, std::abs(mean / (robot.leg_count - 1)));
+  }
+  RecordProperty("worst_mm", std::to_string(worst * 1000));
+  EXPECT_GT(ticks_above, 20);  // it did come down, from above
+  EXPECT_LT(worst, 5e-4);      // measured 0.23 mm, from the 3 ticks the switch's debounce holds it
+}
+
 TEST(Controller, ResetSeedsAgain) {
   const RobotModel robot = ShippedRobot("hexapod3");
   Controller controller(robot, ControllerConfig{});

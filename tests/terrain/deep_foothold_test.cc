@@ -2,6 +2,7 @@
 // deep_foothold_readings loaded readings in a row; one found near that height after two.
 #include <gtest/gtest.h>
 
+#include "terrain/standing_on_switches.h"
 #include "terrapod/terrain/terrain_level.h"
 #include "test_robots.h"
 
@@ -13,16 +14,7 @@ namespace {
 int TicksUntilTheStepLands(double below, const TerrainConfig& config) {
   const RobotModel robot = testing::ShippedRobot("hexapod3");
   const TerrainLevel level(robot, config);
-  PostureCommand command;
-  command.feet.leg_count = robot.leg_count;
-  SensorFrame frame;
-  frame.leg_count = robot.leg_count;
-  frame.has_foot_contacts = true;
-  for (int i = 0; i < robot.leg_count; ++i) {
-    command.q[i] = frame.q[i] = robot.legs[i].q_reference;
-    command.feet.p_BF[i] = ForwardKinematics(robot.legs[i], command.q[i]);
-    frame.foot_contact[i] = true;
-  }
+  auto [command, frame] = testing::StandAtReference(robot);
   TerrainState state;
   LegTerrainState& leg = state.legs[0];
   leg.mode = LegTerrainMode::kDescend;

@@ -3,6 +3,7 @@
 // is believed on the switch as before.
 #include <gtest/gtest.h>
 
+#include "terrain/standing_on_switches.h"
 #include "terrapod/terrain/terrain_level.h"
 #include "test_robots.h"
 
@@ -12,20 +13,13 @@ namespace {
 struct Standing {
   RobotModel robot = testing::ShippedRobot("genghis2-contacts");
   TerrainLevel level{robot, TerrainConfig{}};
-  PostureCommand command;
-  SensorFrame frame;
+  testing::StandingOnSwitches start = testing::StandAtReference(robot);
+  PostureCommand& command = start.command;
+  SensorFrame& frame = start.frame;
   TerrainState state;
   LegMask supporting{};
 
   Standing() {
-    command.feet.leg_count = robot.leg_count;
-    frame.leg_count = robot.leg_count;
-    frame.has_foot_contacts = true;
-    for (int i = 0; i < robot.leg_count; ++i) {
-      command.q[i] = frame.q[i] = robot.legs[i].q_reference;
-      command.feet.p_BF[i] = ForwardKinematics(robot.legs[i], command.q[i]);
-      frame.foot_contact[i] = true;
-    }
     for (int tick = 0; tick < 5; ++tick) Tick();
   }
   void Tick() { level.Step(frame, 0.01, command, supporting, state); }

@@ -82,11 +82,12 @@ void AddRobotCommand(CLI::App& app) {
     const WalkingDefaults& w = robot.walking;
     const auto from = [](const std::optional<double>& v) { return v ? " (robot file)" : ""; };
     std::printf(
-        "walking: stroke %.1f cm%s, balances' foot speed up to %.3g m/s%s, steps lifted %.1f cm "
+        "walking: stroke %.1f cm%s, balances' foot speed up to %.3g m/s%s, steps lifted %.1f cm%s "
         "at %.3g m/s%s",
         100 * w.stroke.value_or(movement.stroke), from(w.stroke),
         w.max_foot_speed.value_or(posture.max_foot_speed), from(w.max_foot_speed),
-        100 * movement.step_height, w.step_speed.value_or(movement.step_speed), from(w.step_speed));
+        100 * w.step_height.value_or(movement.step_height), from(w.step_height),
+        w.step_speed.value_or(movement.step_speed), from(w.step_speed));
     if (robot.sensors.PausesForLoadReadings()) {  // only such a robot has a paused descent
       std::printf(", coming down at %.3f m/s between load readings%s",
                   w.paused_step_descent_speed.value_or(terrain.paused_step_descent_speed),

@@ -50,8 +50,9 @@ inline double Checked(const YamlReader& map, std::string_view key, const Range& 
   return value.present() ? Checked(value, range, unit) : fallback;
 }
 
-inline constexpr Range kStroke{.lo = 0, .hi = 0.5};                   // m
-inline constexpr Range kMaxFootSpeed{.lo = 0.005, .hi = 1.0};         // m/s
-inline constexpr Range kLegSpeed{.lo = 0, .hi = 2, .open_lo = true};  // m/s
+inline constexpr Range kStroke{.lo = 0, .hi = 0.5};                     // m
+inline constexpr Range kMaxFootSpeed{.lo = 0.005, .hi = 1.0};           // m/s
+inline constexpr Range kLegSpeed{.lo = 0, .hi = 2, .open_lo = true};    // m/s
+inline constexpr Range kStepLift{.lo = 0, .hi = 0.3, .open_lo = true};  // m
 
 }  // namespace terrapod

@@ -75,7 +75,8 @@ Inertial ReadInertial(const YamlReader& part) {
 // the controller's defaults for this robot, within the ranges a scenario's keys accept, but a
 // stroke not 0 (a robot that would never walk)
 WalkingDefaults ReadWalking(const YamlReader& walking) {
-  walking.ExpectKeys({"stroke", "max_foot_speed", "step_speed", "paused_step_descent_speed"});
+  walking.ExpectKeys(
+      {"stroke", "max_foot_speed", "step_speed", "step_height", "paused_step_descent_speed"});
   Range stroke = kStroke;
   stroke.open_lo = true;
   const auto optional = [&walking](const char* key, const Range& range, const char* unit) {
@@ -86,6 +87,7 @@ WalkingDefaults ReadWalking(const YamlReader& walking) {
   defaults.stroke = optional("stroke", stroke, "m");
   defaults.max_foot_speed = optional("max_foot_speed", kMaxFootSpeed, "m/s");
   defaults.step_speed = optional("step_speed", kLegSpeed, "m/s");
+  defaults.step_height = optional("step_height", kStepLift, "m");
   defaults.paused_step_descent_speed = optional("paused_step_descent_speed", kLegSpeed, "m/s");
   return defaults;
 }

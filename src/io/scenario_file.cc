@@ -64,7 +64,6 @@ constexpr Range kCliffDrop{.lo = 0.01, .hi = 2};
 constexpr Range kBackOffTurn{.lo = 0, .hi = 3.15};
 constexpr int kMaxSearchPositions = 64;
 constexpr int kMaxDeepFootholdReadings = 100;
-constexpr Range kStepLift{.lo = 0, .hi = 0.3, .open_lo = true};
 constexpr Range kPeriod{.lo = 0.05, .hi = 60};
 constexpr Range kDuty{.lo = 0.5, .hi = 1, .open_hi = true};
 constexpr int kMaxDifficulty = 5;
@@ -348,6 +347,7 @@ BalanceConfig ReadPostureLevel(const YamlReader& map, BalanceConfig config) {
 void ApplyWalkingDefaults(const WalkingDefaults& walking, Scenario& scenario) {
   if (walking.stroke) scenario.movement.stroke = *walking.stroke;
   if (walking.step_speed) scenario.movement.step_speed = *walking.step_speed;
+  if (walking.step_height) scenario.movement.step_height = *walking.step_height;
   if (walking.max_foot_speed) scenario.posture_level.max_foot_speed = *walking.max_foot_speed;
   if (walking.paused_step_descent_speed) {
     scenario.terrain_level.paused_step_descent_speed = *walking.paused_step_descent_speed;

@@ -227,11 +227,13 @@ TEST(RobotFile, EightLeggedRobotGetsItsRingFromGeometry) {
 TEST(RobotFile, ReadsTheWalkingDefaultsAndLeavesUnsetOnesUnset) {
   const RobotModel all = ParseRobotYaml(kCrawler +
                                             "walking: {stroke: 0.08, max_foot_speed: 0.2, "
-                                            "step_speed: 0.3, paused_step_descent_speed: 0.1}\n",
+                                            "step_speed: 0.3, step_height: 0.02, "
+                                            "paused_step_descent_speed: 0.1}\n",
                                         "test.yaml");
   EXPECT_EQ(all.walking.stroke, 0.08);
   EXPECT_EQ(all.walking.max_foot_speed, 0.2);
   EXPECT_EQ(all.walking.step_speed, 0.3);
+  EXPECT_EQ(all.walking.step_height, 0.02);
   EXPECT_EQ(all.walking.paused_step_descent_speed, 0.1);
   const RobotModel one = ParseRobotYaml(kCrawler + "walking: {stroke: 0.07}\n", "test.yaml");
   EXPECT_EQ(one.walking.stroke, 0.07);
@@ -240,6 +242,7 @@ TEST(RobotFile, ReadsTheWalkingDefaultsAndLeavesUnsetOnesUnset) {
   EXPECT_FALSE(none.walking.stroke.has_value());
   EXPECT_FALSE(none.walking.max_foot_speed.has_value());
   EXPECT_FALSE(none.walking.step_speed.has_value());
+  EXPECT_FALSE(none.walking.step_height.has_value());
   EXPECT_FALSE(none.walking.paused_step_descent_speed.has_value());
 }
 
@@ -251,6 +254,8 @@ TEST(RobotFileRejects, WalkingDefaultsOutOfRangeOrUnknown) {
   EXPECT_TRUE(
       RejectsField(kCrawler + "walking: {max_foot_speed: .nan}\n", "walking.max_foot_speed"));
   EXPECT_TRUE(RejectsField(kCrawler + "walking: {step_speed: 0}\n", "walking.step_speed"));
+  EXPECT_TRUE(RejectsField(kCrawler + "walking: {step_height: 0}\n", "walking.step_height"));
+  EXPECT_TRUE(RejectsField(kCrawler + "walking: {step_height: 0.5}\n", "walking.step_height"));
   EXPECT_TRUE(RejectsField(kCrawler + "walking: {paused_step_descent_speed: 2.5}\n",
                            "walking.paused_step_descent_speed"));
   EXPECT_TRUE(RejectsField(kCrawler + "walking: {period: 1}\n", "walking.period"));

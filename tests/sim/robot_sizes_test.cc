@@ -87,8 +87,12 @@ TEST_P(RobotSizes, CrossesRoughGroundStepsAndAnObstacle) {
       skips += r.metrics.skips[i];
       if (Robot().legs[i].p_BM.y() > 0) left_skips += r.metrics.skips[i];
     }
-    if (name.rfind("step-up", 0) == 0) EXPECT_GT(skips, 0) << name;
-    if (name == obstacle) EXPECT_GT(left_skips, 0) << name;
+    if (name.rfind("step-up", 0) == 0) {
+      EXPECT_GT(skips, 0) << name;
+    }
+    if (name == obstacle) {
+      EXPECT_GT(left_skips, 0) << name;
+    }
   }
 }
 

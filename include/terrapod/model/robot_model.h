@@ -103,6 +103,7 @@ struct WalkingDefaults {
   std::optional<double> stroke;          // m, the stroke at full speed
   std::optional<double> max_foot_speed;  // m/s, how fast the balances may move a foot
   std::optional<double> step_speed;      // m/s, how fast a stepping foot is lifted and carried
+  std::optional<double> step_height;     // m, how high a stepping foot is lifted
   // m/s, a step's descent between load readings, on a robot that pauses for each
   std::optional<double> paused_step_descent_speed;
 };

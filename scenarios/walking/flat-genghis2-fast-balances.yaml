@@ -5,7 +5,7 @@
 # descend at the paper's pace (0.05 m/s between load readings, not terrapod's faster 0.065):
 # the paper's prediction is for its own slow descent. For the same reason its movement level
 # waits, as the paper's did, while a supporting leg's load cannot be read (latch_support: false):
-# with terrapod's latch the load-sensing robot walks 1.78 cm/s here instead of 1.52. Its steps
+# with terrapod's latch the load-sensing robot walks 1.72 cm/s here instead of 1.66. Its steps
 # are lifted and carried at the controller's 0.25 m/s, not genghis2's own walking default.
 name: flat-genghis2-fast-balances
 robot: genghis2

@@ -140,8 +140,8 @@ TEST(WalksOnFlatGroundQuadruped3, AndClimbsAFourCentimetreStep) {
 
 // The paper's prediction for foot switches: at least three times load sensing's speed on smooth
 // ground, for the paper's slow descent. With the balances' default foot speed limit (0.05 m/s)
-// genghis2-contacts walks only about twice as fast as genghis2 did with that descent (2.94
-// against 1.41 cm/s): its steps are quick, but the body lags them. Both allowed 0.15 m/s
+// genghis2-contacts walks less than twice as fast as genghis2 with that descent (3.01 against
+// 1.73 cm/s in the eighteenth session): its steps are quick, but the body lags them. Both allowed 0.15 m/s
 // (posture_level.max_foot_speed), and the load-sensing robot's steps descending at the paper's
 // 0.05 m/s between readings, the same robot with switches walks at least three times as fast,
 // and neither falls. (terrapod's default descent between readings, 0.065 m/s, makes the

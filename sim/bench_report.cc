@@ -29,6 +29,18 @@ std::vector<std::string> ControllersInOrder(const std::vector<BenchRun>& runs) {
   return names;
 }
 
+std::string Outcome(const BenchRun& run) {
+  const RunMetrics& m = run.result.metrics;
+  if (!run.error.empty()) return "error";
+  if (m.success) return "success";
+  if (m.fell) return "fell";
+  if (m.stuck) return "stuck";
+  for (const ExpectationVerdict& v : m.expectations) {
+    if (!v.met) return "unmet";
+  }
+  return "timeout";
+}
+
 BenchSummary Summary(const std::vector<const BenchRun*>& runs, const std::string& family,
                      const std::string& controller) {
   BenchSummary s;
@@ -55,6 +67,8 @@ BenchSummary Summary(const std::vector<const BenchRun*>& runs, const std::string
       ++s.falls;
     } else if (m.stuck) {
       ++s.stuck;
+    } else if (Outcome(*run) == "unmet") {
+      ++s.unmet;
     } else {
       ++s.timeouts;
     }
@@ -69,15 +83,6 @@ BenchSummary Summary(const std::vector<const BenchRun*>& runs, const std::string
     s.median_margin = n % 2 ? margins[n / 2] : (margins[n / 2 - 1] + margins[n / 2]) / 2;
   }
   return s;
-}
-
-std::string Outcome(const BenchRun& run) {
-  const RunMetrics& m = run.result.metrics;
-  if (!run.error.empty()) return "error";
-  if (m.success) return "success";
-  if (m.fell) return "fell";
-  if (m.stuck) return "stuck";
-  return "timeout";
 }
 
 std::string OrDash(const std::optional<double>& v, const char* format, double scale) {
@@ -114,17 +119,18 @@ std::vector<BenchSummary> Summarize(const std::vector<BenchRun>& runs) {
 std::string SummaryTable(const std::vector<BenchSummary>& summaries) {
   std::string text;
   char line[256];
-  std::snprintf(line, sizeof line, "%-14s %-13s %5s %8s %7s %6s %6s %6s %8s %6s %8s %8s %8s\n",
+  std::snprintf(line, sizeof line, "%-14s %-13s %5s %8s %7s %6s %6s %6s %6s %8s %6s %8s %8s %8s\n",
                 "family", "controller", "runs", "success", "cm/s", "BL/s", "falls", "stuck",
-                "timeout", "error", "least mm", "median", "no R1");
+                "unmet", "timeout", "error", "least mm", "median", "no R1");
   text += line;
   for (const BenchSummary& s : summaries) {
-    std::snprintf(
-        line, sizeof line, "%-14s %-13s %5d %7.0f%% %7s %6s %6d %6d %8d %6d %8s %8s %8d\n",
-        s.family.c_str(), s.controller.c_str(), s.runs, 100.0 * s.success_rate(),
-        OrDash(s.mean_speed, "%.2f", 100.0).c_str(), OrDash(s.mean_speed_bl, "%.3f", 1.0).c_str(),
-        s.falls, s.stuck, s.timeouts, s.errors, OrDash(s.least_margin, "%.1f", 1000.0).c_str(),
-        OrDash(s.median_margin, "%.1f", 1000.0).c_str(), s.rule1_clean);
+    std::snprintf(line, sizeof line,
+                  "%-14s %-13s %5d %7.0f%% %7s %6s %6d %6d %6d %8d %6d %8s %8s %8d\n",
+                  s.family.c_str(), s.controller.c_str(), s.runs, 100.0 * s.success_rate(),
+                  OrDash(s.mean_speed, "%.2f", 100.0).c_str(),
+                  OrDash(s.mean_speed_bl, "%.3f", 1.0).c_str(), s.falls, s.stuck, s.unmet,
+                  s.timeouts, s.errors, OrDash(s.least_margin, "%.1f", 1000.0).c_str(),
+                  OrDash(s.median_margin, "%.1f", 1000.0).c_str(), s.rule1_clean);
     text += line;
   }
   return text;
@@ -179,6 +185,7 @@ nlohmann::json BenchJson(const std::vector<BenchRun>& runs,
                               {"success_rate", s.success_rate()},
                               {"falls", s.falls},
                               {"stuck", s.stuck},
+                              {"unmet", s.unmet},
                               {"timeouts", s.timeouts},
                               {"errors", s.errors},
                               {"mean_speed_on_success", OrNull(s.mean_speed)},

@@ -1,5 +1,5 @@
 // What terrapod bench reports from the runs of a course: a summary per terrain family and
-// controller (success rate, mean speed on success, falls, stuck, timeouts, least and median
+// controller (success rate, mean speed on success, falls, stuck, unmet, timeouts, least and median
 // stability margin, runs without a Rule 1 tick), the table of it, results.json and results.csv, and
 // an SVG chart of the success rate by difficulty with one line per controller. Pure functions of
 // the runs: the same runs give the same text, byte for byte (wall times appear only in the JSON's
@@ -22,7 +22,8 @@ struct BenchSummary {
   int successes = 0;  // goal reached without falling
   int falls = 0;
   int stuck = 0;                        // no progress toward the goal for kStuckTime
-  int timeouts = 0;                     // neither: the duration ran out first
+  int unmet = 0;                        // up to the end, but some expectation not met
+  int timeouts = 0;                     // none of these: the duration ran out first
   int errors = 0;                       // the simulation failed
   std::optional<double> mean_speed;     // m/s, over the successful runs
   std::optional<double> mean_speed_bl;  // body lengths per second, over the successful runs

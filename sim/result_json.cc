@@ -27,6 +27,15 @@ nlohmann::json ToJson(const RunResult& r) {
     failures.push_back(m.foothold_failures[i]);
     skips.push_back(m.skips[i]);
   }
+  nlohmann::json expectations = nlohmann::json::array();
+  for (const ExpectationVerdict& v : m.expectations) {
+    const bool finite = v.measured && std::isfinite(*v.measured);
+    expectations.push_back({{"measure", v.expectation.measure},
+                            {"bound", ToString(v.expectation.bound)},
+                            {"value", v.expectation.value},
+                            {"measured", finite ? nlohmann::json(*v.measured) : nullptr},
+                            {"met", v.met}});
+  }
   // a margin of -infinity (no foot down) is not JSON: say null
   const nlohmann::json margin = m.min_stability_margin && std::isfinite(*m.min_stability_margin)
                                     ? nlohmann::json(*m.min_stability_margin)
@@ -59,6 +68,7 @@ nlohmann::json ToJson(const RunResult& r) {
       {"clearance_at_end", m.clearance_at_end},
       {"joint_limit_hits", m.joint_limit_hits},
       {"direction_inversions", m.direction_inversions},
+      {"expectations", expectations},
       {"perf",
        {{"controller_step_us_median", r.perf.controller_step_us_median},
         {"physics_step_us_median", r.perf.physics_step_us_median},

@@ -245,6 +245,8 @@ RunMetrics MetricsRecorder::Finish(double t) {
                           t;
     metrics_.mean_yaw_rate = metrics_.yaw_change / t;
   }
+  metrics_.expectations = Judge(scenario_.expect, metrics_);
+  for (const ExpectationVerdict& v : metrics_.expectations) metrics_.success &= v.met;
   return metrics_;
 }
 

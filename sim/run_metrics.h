@@ -7,6 +7,7 @@
 #include <optional>
 #include <vector>
 
+#include "sim/expectations.h"
 #include "sim/world.h"
 #include "terrapod/controller.h"
 #include "terrapod/io/scenario.h"
@@ -44,6 +45,8 @@ struct RunMetrics {
   double clearance_at_end = 0.0;
   int joint_limit_hits = 0;
   int direction_inversions = 0;
+  // the scenario's expectations, judged when the run ends; success needs all of them met
+  std::vector<ExpectationVerdict> expectations;
 };
 
 // Whether each foot touches the ground now, from the simulation.

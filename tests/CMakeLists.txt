@@ -15,7 +15,8 @@ terrapod_test(model_tests unit model/leg_kinematics_test.cc model/robot_model_te
 terrapod_test(posture_tests unit posture/rigid_transform_test.cc posture/posture_distance_test.cc
   posture/optimal_posture_test.cc posture/balances_test.cc posture/two_joint_balances_test.cc)
 terrapod_test(io_tests unit io/robot_file_test.cc io/scenario_file_test.cc
-  io/gait_diagram_test.cc io/sensing_report_test.cc io/scenario_sweep_test.cc)
+  io/gait_diagram_test.cc io/sensing_report_test.cc io/scenario_sweep_test.cc
+  io/expectation_reader_test.cc)
 terrapod_test(terrain_tests unit terrain/foothold_search_test.cc terrain/foothold_trial_test.cc
               terrain/deep_foothold_test.cc terrain/shift_landing_test.cc
               terrain/switch_debounce_test.cc
@@ -26,7 +27,8 @@ terrapod_test(controller_tests unit controller/controller_test.cc controller/all
   controller/size_scaling_test.cc)
 terrapod_test(baseline_tests unit baseline/fixed_tripod_test.cc)
 terrapod_test(sim_tests unit sim/terrain_map_test.cc sim/sim_unit_test.cc
-  sim/viewer_controls_test.cc sim/bench_report_test.cc sim/bench_runner_test.cc)
+  sim/viewer_controls_test.cc sim/bench_report_test.cc sim/bench_runner_test.cc
+  sim/expectations_test.cc)
 terrapod_test(scenario_tests scenario sim/scenario_run_test.cc sim/terrain_adaptation_test.cc
   sim/walking_test.cc sim/movement_experiments_test.cc sim/paper_experiments_test.cc
   sim/input_hook_test.cc sim/fixed_tripod_walking_test.cc sim/token_start_test.cc

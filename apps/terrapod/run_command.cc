@@ -1,6 +1,7 @@
 // `terrapod run [SCENARIO]`: run a scenario in the simulator and report what happened.
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -20,6 +21,12 @@
 namespace terrapod::cli {
 namespace {
 
+std::string FormatNumber(double x) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.4g", x);
+  return text;
+}
+
 struct RunOptions {
   std::string scenario = kDefaultScenario;
   std::string json;
@@ -30,10 +37,15 @@ struct RunOptions {
 
 void PrintSummary(const sim::RunResult& r) {
   const sim::RunMetrics& m = r.metrics;
+  bool unmet = false;
+  for (const sim::ExpectationVerdict& v : m.expectations) unmet |= !v.met;
+  const char* outcome = m.fell      ? "FELL"
+                        : m.stuck   ? "STUCK"
+                        : m.success ? "success"
+                        : unmet     ? "EXPECTATIONS NOT MET"
+                                    : "goal not reached";
   std::printf("%s (%s, seed %llu): %s after %.1f s simulated\n", r.scenario.c_str(),
-              r.robot.c_str(), static_cast<unsigned long long>(r.seed),
-              m.fell ? "FELL" : (m.stuck ? "STUCK" : (m.success ? "success" : "goal not reached")),
-              m.sim_time);
+              r.robot.c_str(), static_cast<unsigned long long>(r.seed), outcome, m.sim_time);
   std::printf(
       "  moved %.3f m (displacement %+.3f, %+.3f m), mean speed %.2f cm/s, turned %.1f deg\n",
       m.distance, m.displacement.x(), m.displacement.y(), m.mean_speed * 100,
@@ -52,6 +64,14 @@ void PrintSummary(const sim::RunResult& r) {
   }
   std::printf("  Rule 1 violations %d ticks (commanded: %d), joint-limit hits %d ticks\n",
               m.rule1_violations, m.rule1_commanded_violations, m.joint_limit_hits);
+  for (const sim::ExpectationVerdict& v : m.expectations) {
+    const bool flag = v.expectation.field == "fell" || v.expectation.field == "stuck";
+    const std::string measured = !v.measured || !std::isfinite(*v.measured) ? "none"
+                                 : flag ? (*v.measured != 0.0 ? "true" : "false")
+                                        : FormatNumber(*v.measured);
+    std::printf("  expected %s: %s, %s\n", Describe(v.expectation).c_str(), measured.c_str(),
+                v.met ? "met" : "NOT MET");
+  }
   std::printf("  speed: %.0fx real time; controller %.2f us, physics step %.1f us (medians)\n",
               r.perf.realtime_factor, r.perf.controller_step_us_median,
               r.perf.physics_step_us_median);

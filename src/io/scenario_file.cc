@@ -12,6 +12,7 @@
 #include <set>
 #include <sstream>
 
+#include "expectation_reader.h"
 #include "input_file.h"
 #include "number_range.h"
 #include "terrapod/io/input_error.h"
@@ -562,9 +563,10 @@ MovementConfig ReadMovement(const YamlReader& map, const RobotModel& robot, Move
 Scenario ParseScenarioYaml(const std::string& text, const std::string& file_name,
                            const std::string& base_dir) {
   const YamlReader root = YamlReader::Parse(text, file_name);
-  root.ExpectKeys({"name", "robot", "duration", "seed", "start", "levels", "terrain", "commands",
-                   "faults", "goal", "physics", "terrain_level", "leg_moves", "controller",
-                   "fixed_tripod", "difficulty", "movement", "posture_level", "drive_level"});
+  root.ExpectKeys({"name",       "robot",         "duration",      "seed",        "start",
+                   "levels",     "terrain",       "commands",      "faults",      "goal",
+                   "physics",    "terrain_level", "leg_moves",     "controller",  "fixed_tripod",
+                   "difficulty", "movement",      "posture_level", "drive_level", "expect"});
   Scenario scenario;
   scenario.file = file_name;
   const YamlReader name = root["name"];
@@ -627,6 +629,7 @@ Scenario ParseScenarioYaml(const std::string& text, const std::string& file_name
       difficulty.Fail("a whole number in [1, " + std::to_string(kMaxDifficulty) + "]");
     }
   }
+  if (root["expect"].present()) scenario.expect = ReadExpectations(root["expect"], robot.leg_count);
   return scenario;
 }
 

@@ -98,6 +98,20 @@ TEST(BenchReport, AFamilyWithoutSuccessHasNoSpeed) {
   EXPECT_NE(SummaryTable(all).find("no R1"), std::string::npos);
 }
 
+TEST(BenchReport, ARunThatMissesAnExpectationIsUnmetNotATimeout) {
+  BenchRun run = MakeRun("holes", 3, "terrapod", Outcome::kTimeout);
+  Expectation settled;
+  settled.measure = settled.field = "settled_time";
+  settled.bound = Expectation::Bound::kBelow;
+  settled.value = 5.0;
+  run.result.metrics.expectations.push_back({settled, 9.0, false});
+  const BenchSummary s = Summarize({run})[0];
+  EXPECT_EQ(s.unmet, 1);
+  EXPECT_EQ(s.timeouts, 0);
+  EXPECT_NE(RunsCsv({run}).find(",terrapod,0,unmet,"), std::string::npos) << RunsCsv({run});
+  EXPECT_NE(SummaryTable({s}).find("unmet"), std::string::npos);
+}
+
 TEST(BenchReport, TheCsvHasOneRowPerRunWithItsOutcome) {
   const std::string csv = RunsCsv(Runs());
   std::istringstream in(csv);

@@ -12,6 +12,7 @@
 
 #include "terrapod/baseline/fixed_tripod.h"
 #include "terrapod/controller.h"
+#include "terrapod/io/expectation.h"
 
 namespace terrapod {
 
@@ -119,8 +120,9 @@ struct Scenario {
   // order checked against the robot's neighbour ring on load
   MovementConfig movement;
   ControllerKind controller = ControllerKind::kTerrapod;
-  FixedTripodConfig fixed_tripod;  // the baseline's gait, when it is the controller
-  std::optional<int> difficulty;   // 1 (easy) to 5 (hard): the grade in a course family
+  FixedTripodConfig fixed_tripod;   // the baseline's gait, when it is the controller
+  std::optional<int> difficulty;    // 1 (easy) to 5 (hard): the grade in a course family
+  std::vector<Expectation> expect;  // what the run must show to count as a success
 };
 
 const char* ToString(TerrainFeature::Type type);

@@ -9,3 +9,9 @@ terrain:
 commands:
   - {t: 0, speed: 1, turn: 0}
 goal: {x: 0.9}
+# the criteria of its ctest case (tests/sim/paper_experiments_test.cc), with the goal, but for
+# the left legs' skips: the front left leg's, which meets the obstacle first
+expect:
+  fell: false
+  rule1_commanded_violations: {equals: 0}
+  skips.1: {at_least: 1}

@@ -10,3 +10,7 @@ terrain:
 commands:
   - {t: 0, speed: 1, turn: 0}
 goal: {x: 0.9}
+# the criteria of its ctest case (tests/sim/paper_experiments_test.cc), with the goal
+expect:
+  fell: false
+  rule1_commanded_violations: {equals: 0}

@@ -8,3 +8,8 @@ terrain:
 commands:
   - {t: 0, speed: 1, turn: 0}
 goal: {x: 0.8}
+# the criteria of the 3-joint robots' ctest case (tests/sim/paper_experiments_test.cc), with
+# the goal, which genghis2 does not meet yet (docs/walking-experiments.md)
+expect:
+  fell: false
+  rule1_commanded_violations: {equals: 0}

@@ -8,3 +8,7 @@ terrain_level: {obstacle_avoidance: false}
 terrain:
   - {type: box, center: [0.0, 0.0], size: [0.08, 0.08], height: 0.10}
 goal: none
+# the criterion of its ctest case (tests/sim/terrain_adaptation_test.cc): the belly rests on the
+# block
+expect:
+  clearance_at_end: {below: 0.0005}

@@ -8,3 +8,9 @@ terrain_level: {obstacle_avoidance: true}
 terrain:
   - {type: box, center: [0.0, 0.0], size: [0.08, 0.08], height: 0.10}
 goal: none
+# the criteria of its ctest case (tests/sim/terrain_adaptation_test.cc): settled, the belly off
+# the block
+expect:
+  fell: false
+  settled_time: {at_least: 0}
+  clearance_at_end: {above: 0.0015}

@@ -12,3 +12,9 @@ leg_moves:
   - {t: 3, leg: 1, dx: 0.035}
 goal: none
 physics: {terrain_resolution: 0.005}   # resolve the thin box
+# the criteria of its ctest case (tests/sim/terrain_adaptation_test.cc, BoxPush) but where the
+# foot ends, which is not a result measure
+expect:
+  fell: false
+  skips.1: {at_least: 1}
+  clearance_at_end: {above: 0.02}

@@ -7,3 +7,9 @@ levels: {posture: true, terrain: true, movement: false, drive: false}
 terrain:
   - {type: hole, center: [0.15, 0.15], size: [0.10, 0.10], depth: 0.5}
 goal: none
+# the criteria of its ctest case (tests/sim/terrain_adaptation_test.cc): the leg searches, the
+# robot stays up
+expect:
+  fell: false
+  foothold_searches.1: {at_least: 1}
+  clearance_at_end: {above: 0.02}

@@ -8,3 +8,9 @@ commands:
   - {t: 0, speed: 1, turn: 0}
   - {t: 12, speed: -1, turn: 0}
 goal: none
+# the criteria of its ctest case (tests/sim/movement_experiments_test.cc, Inversion) but that it
+# walks back past where it inverted, which is not a result measure
+expect:
+  fell: false
+  direction_inversions: {equals: 1}
+  rule1_violations: {equals: 0}

@@ -3,7 +3,7 @@ BUILD ?= build
 RELEASE ?= build-release
 JOBS ?= $(shell nproc)
 
-.PHONY: all deps configure build test bench course tune-baseline demo format clean
+.PHONY: all deps configure build test bench course variants tune-baseline demo format clean
 
 all: build
 
@@ -33,6 +33,11 @@ bench: deps $(RELEASE)/build.ninja
 # The benchmark course (docs/course.md): every scenario of scenarios/course for both controllers.
 course: build
 	$(BUILD)/apps/terrapod/terrapod bench scenarios/course --jobs $(JOBS) --out out/course
+
+# Variants of the scenarios that carry their tests' criteria, judged by them (docs/scenarios.md).
+variants: deps $(RELEASE)/build.ninja
+	cmake --build $(RELEASE) -j $(JOBS) --target terrapod
+	scripts/variants $(RELEASE)/apps/terrapod/terrapod out
 
 # The baseline's tuning sweep on flat ground (docs/baseline.md).
 tune-baseline: configure

@@ -118,14 +118,18 @@ std::vector<BenchSummary> Summarize(const std::vector<BenchRun>& runs) {
 
 std::string SummaryTable(const std::vector<BenchSummary>& summaries) {
   std::string text;
-  char line[256];
-  std::snprintf(line, sizeof line, "%-14s %-13s %5s %8s %7s %6s %6s %6s %6s %8s %6s %8s %8s %8s\n",
-                "family", "controller", "runs", "success", "cm/s", "BL/s", "falls", "stuck",
+  char line[512];
+  int width = 14;  // the family column: as wide as its longest name (a variants folder's)
+  for (const BenchSummary& s : summaries) {
+    width = std::max(width, static_cast<int>(std::min<std::size_t>(s.family.size(), 200)));
+  }
+  std::snprintf(line, sizeof line, "%-*s %-13s %5s %8s %7s %6s %6s %6s %6s %8s %6s %8s %8s %8s\n",
+                width, "family", "controller", "runs", "success", "cm/s", "BL/s", "falls", "stuck",
                 "unmet", "timeout", "error", "least mm", "median", "no R1");
   text += line;
   for (const BenchSummary& s : summaries) {
     std::snprintf(line, sizeof line,
-                  "%-14s %-13s %5d %7.0f%% %7s %6s %6d %6d %6d %8d %6d %8s %8s %8d\n",
+                  "%-*s %-13s %5d %7.0f%% %7s %6s %6d %6d %6d %8d %6d %8s %8s %8d\n", width,
                   s.family.c_str(), s.controller.c_str(), s.runs, 100.0 * s.success_rate(),
                   OrDash(s.mean_speed, "%.2f", 100.0).c_str(),
                   OrDash(s.mean_speed_bl, "%.3f", 1.0).c_str(), s.falls, s.stuck, s.unmet,

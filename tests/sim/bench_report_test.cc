@@ -112,6 +112,17 @@ TEST(BenchReport, ARunThatMissesAnExpectationIsUnmetNotATimeout) {
   EXPECT_NE(SummaryTable({s}).find("unmet"), std::string::npos);
 }
 
+TEST(BenchReport, TheTableWidensItsFamilyColumnForALongFolderName) {
+  const std::string table = SummaryTable(
+      Summarize({MakeRun("hole-8cm-moved-genghis2", 0, "terrapod", Outcome::kSuccess)}));
+  std::istringstream in(table);
+  std::string header, row;
+  std::getline(in, header);
+  std::getline(in, row);
+  EXPECT_EQ(header.find("controller"), row.find("terrapod")) << table;
+  EXPECT_EQ(header.size(), row.size()) << table;
+}
+
 TEST(BenchReport, TheCsvHasOneRowPerRunWithItsOutcome) {
   const std::string csv = RunsCsv(Runs());
   std::istringstream in(csv);

@@ -5,7 +5,10 @@
 #include <gtest/gtest.h>
 
 #include <limits>
+#include <string>
+#include <vector>
 
+#include "sim/result_json.h"
 #include "sim/run_metrics.h"
 
 namespace terrapod::sim {
@@ -77,6 +80,26 @@ TEST(Expectations, AMeasureTheRunNeverProducedIsNotMet) {
   m.min_stability_margin = -std::numeric_limits<double>::infinity();
   EXPECT_FALSE(Met(Expect("min_stability_margin", B::kAbove, -1), m));
   EXPECT_FALSE(Met(Expect("min_stability_margin", B::kBelow, 1), m));
+}
+
+// The names a scenario may expect are the result JSON's, and each has a value in a run that
+// produced every measure: the loader's list and the judge cannot drift apart.
+TEST(Expectations, EveryExpectableNameIsAResultFieldWithAValue) {
+  RunResult r;
+  r.metrics = ARun();
+  r.metrics.goal_time = 20.0;
+  r.metrics.min_stability_margin = 0.04;
+  r.metrics.all_feet_contact_time = 0.1;
+  const nlohmann::json json = ToJson(r);
+  std::vector<std::string> names;
+  for (std::string_view n : kExpectableNumbers) names.emplace_back(n);
+  for (std::string_view n : kExpectableFlags) names.emplace_back(n);
+  for (std::string_view n : kExpectablePerLeg) names.emplace_back(n);
+  for (const std::string& name : names) {
+    EXPECT_TRUE(json.contains(name)) << name;
+    EXPECT_TRUE(Measured(Expect(name, B::kEquals, 0), r.metrics).has_value()) << name;
+  }
+  EXPECT_TRUE(json.contains("displacement"));
 }
 
 }  // namespace

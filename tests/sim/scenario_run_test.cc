@@ -89,6 +89,7 @@ TEST_P(EveryTerrainType, BuildsAndRunsFiveSecondsWithoutNaN) {
                           "clearance_at_end",
                           "joint_limit_hits",
                           "direction_inversions",
+                          "expectations",
                           "perf"}) {
     EXPECT_TRUE(json.contains(key)) << key;
   }

@@ -1,9 +1,9 @@
 // What terrapod bench reports from the runs of a course: a summary per terrain family and
-// controller (success rate, mean speed on success, falls, stuck, unmet, timeouts, least and median
-// stability margin, runs without a Rule 1 tick), the table of it, results.json and results.csv, and
-// an SVG chart of the success rate by difficulty with one line per controller. Pure functions of
-// the runs: the same runs give the same text, byte for byte (wall times appear only in the JSON's
-// timing fields).
+// controller (success rate, mean speed on success, falls, stuck, unmet expectations, timeouts,
+// least and median stability margin, runs without a Rule 1 tick), the table of it, results.json
+// and results.csv, and an SVG chart of the success rate by difficulty with one line per
+// controller. Pure functions of the runs: the same runs give the same text, byte for byte (wall
+// times appear only in the JSON's timing fields).
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -19,7 +19,7 @@ struct BenchSummary {
   std::string family;  // "all" for the whole course
   std::string controller;
   int runs = 0;
-  int successes = 0;  // goal reached without falling
+  int successes = 0;  // goal reached without falling, every expectation met
   int falls = 0;
   int stuck = 0;                        // no progress toward the goal for kStuckTime
   int unmet = 0;                        // up to the end, but some expectation not met

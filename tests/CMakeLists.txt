@@ -75,6 +75,10 @@ set_tests_properties(cli.run_rejects.robot-walking cli.run_rejects.missing-file
   cli.posture_rejects.bad-robot PROPERTIES LABELS scenario)
 
 # terrapod bench on a three-scenario course: the outputs exist and agree, whatever the job count.
+add_test(NAME cli.run.check_exit_status
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_check.sh $<TARGET_FILE:terrapod>
+  ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect)
+set_tests_properties(cli.run.check_exit_status PROPERTIES LABELS scenario)
 add_test(NAME cli.bench.mini_course
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/bench_check.sh $<TARGET_FILE:terrapod>
   ${CMAKE_CURRENT_SOURCE_DIR}/cli/mini-course ${CMAKE_CURRENT_BINARY_DIR}/bench-check)

@@ -33,6 +33,8 @@ int main(int argc, char** argv) {
     return app.exit(e);
   } catch (const CLI::CallForAllHelp& e) {
     return app.exit(e);
+  } catch (const terrapod::cli::ExitWith& e) {  // ran, and says so by its status alone
+    return e.status;
   } catch (const CLI::ParseError& e) {  // bad input: one line, as for the files
     std::cerr << "terrapod: " << e.what() << "\n";
     return 2;

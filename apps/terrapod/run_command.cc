@@ -33,6 +33,7 @@ struct RunOptions {
   std::string log;
   std::string gait_svg;
   bool quiet = false;
+  bool check = false;
 };
 
 void PrintSummary(const sim::RunResult& r) {
@@ -116,6 +117,7 @@ void Run(const RunOptions& o) {
     WriteTextFile(o.gait_svg, GaitDiagramSvg(gait, "Gait diagram: " + scenario.name));
   }
   if (!o.quiet) PrintSummary(result);
+  if (o.check && !result.metrics.success) throw ExitWith{3};
 }
 
 }  // namespace
@@ -131,6 +133,9 @@ void AddRunCommand(CLI::App& app) {
   cmd->add_option("--gait-svg", o->gait_svg,
                   "Draw the gait diagram of the run to this SVG file (default: none)");
   cmd->add_flag("--quiet", o->quiet, "Print nothing but errors (default: off)");
+  cmd->add_flag("--check", o->check,
+                "Exit with status 3 unless the run is a success: the goal reached (without one, "
+                "not fallen) and every expectation of the scenario met (default: off)");
   cmd->callback([o] { Run(*o); });
 }
 

@@ -8,6 +8,12 @@
 
 namespace terrapod::cli {
 
+// Thrown by a subcommand that ran to its end but must exit with another status than 0:
+// `run --check` when the run is no success (exit status 3).
+struct ExitWith {
+  int status;
+};
+
 void AddRobotCommand(CLI::App& app);
 void AddPostureCommand(CLI::App& app);
 void AddRunCommand(CLI::App& app);

@@ -35,10 +35,7 @@ std::string Outcome(const BenchRun& run) {
   if (m.success) return "success";
   if (m.fell) return "fell";
   if (m.stuck) return "stuck";
-  for (const ExpectationVerdict& v : m.expectations) {
-    if (!v.met) return "unmet";
-  }
-  return "timeout";
+  return AllMet(m.expectations) ? "timeout" : "unmet";
 }
 
 BenchSummary Summary(const std::vector<const BenchRun*>& runs, const std::string& family,
@@ -67,7 +64,7 @@ BenchSummary Summary(const std::vector<const BenchRun*>& runs, const std::string
       ++s.falls;
     } else if (m.stuck) {
       ++s.stuck;
-    } else if (Outcome(*run) == "unmet") {
+    } else if (!AllMet(m.expectations)) {
       ++s.unmet;
     } else {
       ++s.timeouts;

@@ -49,6 +49,11 @@ std::optional<double> Measured(const Expectation& e, const RunMetrics& m) {
   return std::nullopt;  // the scenario loader lets no other name through
 }
 
+bool AllMet(const std::vector<ExpectationVerdict>& verdicts) {
+  return std::all_of(verdicts.begin(), verdicts.end(),
+                     [](const ExpectationVerdict& v) { return v.met; });
+}
+
 std::vector<ExpectationVerdict> Judge(const std::vector<Expectation>& expectations,
                                       const RunMetrics& metrics) {
   std::vector<ExpectationVerdict> verdicts;

@@ -20,6 +20,9 @@ struct ExpectationVerdict {
 // measure the run has none of (a goal never reached, a margin never measured).
 std::optional<double> Measured(const Expectation& expectation, const RunMetrics& metrics);
 
+// True when every verdict is met (so for none).
+bool AllMet(const std::vector<ExpectationVerdict>& verdicts);
+
 // Each expectation against the run; a measure the run has none of fails its bound.
 std::vector<ExpectationVerdict> Judge(const std::vector<Expectation>& expectations,
                                       const RunMetrics& metrics);

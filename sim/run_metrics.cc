@@ -246,7 +246,7 @@ RunMetrics MetricsRecorder::Finish(double t) {
     metrics_.mean_yaw_rate = metrics_.yaw_change / t;
   }
   metrics_.expectations = Judge(scenario_.expect, metrics_);
-  for (const ExpectationVerdict& v : metrics_.expectations) metrics_.success &= v.met;
+  metrics_.success &= AllMet(metrics_.expectations);
   return metrics_;
 }
 

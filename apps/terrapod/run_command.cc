@@ -38,8 +38,7 @@ struct RunOptions {
 
 void PrintSummary(const sim::RunResult& r) {
   const sim::RunMetrics& m = r.metrics;
-  bool unmet = false;
-  for (const sim::ExpectationVerdict& v : m.expectations) unmet |= !v.met;
+  const bool unmet = !sim::AllMet(m.expectations);
   const char* outcome = m.fell      ? "FELL"
                         : m.stuck   ? "STUCK"
                         : m.success ? "success"
@@ -66,7 +65,7 @@ void PrintSummary(const sim::RunResult& r) {
   std::printf("  Rule 1 violations %d ticks (commanded: %d), joint-limit hits %d ticks\n",
               m.rule1_violations, m.rule1_commanded_violations, m.joint_limit_hits);
   for (const sim::ExpectationVerdict& v : m.expectations) {
-    const bool flag = v.expectation.field == "fell" || v.expectation.field == "stuck";
+    const bool flag = IsFlag(v.expectation);
     const std::string measured = !v.measured || !std::isfinite(*v.measured) ? "none"
                                  : flag ? (*v.measured != 0.0 ? "true" : "false")
                                         : FormatNumber(*v.measured);

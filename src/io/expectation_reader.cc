@@ -80,6 +80,8 @@ std::vector<Expectation> ReadExpectations(const YamlReader& map, int leg_count) 
   return expectations;
 }
 
+bool IsFlag(const Expectation& e) { return Listed(kExpectableFlags, e.field); }
+
 const char* ToString(Expectation::Bound bound) {
   for (const auto& [name, b] : kBounds) {
     if (b == bound) return name.data();
@@ -88,7 +90,7 @@ const char* ToString(Expectation::Bound bound) {
 }
 
 std::string Describe(const Expectation& e) {
-  if (Listed(kExpectableFlags, e.measure)) return e.measure + (e.value != 0.0 ? " true" : " false");
+  if (IsFlag(e)) return e.measure + (e.value != 0.0 ? " true" : " false");
   char number[32];
   std::snprintf(number, sizeof number, "%g", e.value);
   return e.measure + " " + ToString(e.bound) + " " + number;

@@ -44,6 +44,8 @@ inline constexpr std::string_view kExpectableFlags[] = {"fell", "stuck"};
 inline constexpr std::string_view kExpectablePerLeg[] = {"steps", "foothold_searches",
                                                          "foothold_failures", "skips"};
 
+// True for `fell` and `stuck`, bounded as true or false rather than by a number.
+bool IsFlag(const Expectation& expectation);
 // "above", "below", "at_least", "at_most" or "equals", as in the file.
 const char* ToString(Expectation::Bound bound);
 // One line: "settled_time below 5".

@@ -33,6 +33,7 @@ add_library(terrapod_posture
   src/posture/rigid_transform.cc
   src/posture/posture_distance.cc
   src/posture/optimal_posture.cc
+  src/posture/step_groups.cc
   src/posture/balances.cc)
 target_link_libraries(terrapod_posture PUBLIC terrapod_model)
 

@@ -25,12 +25,21 @@ LegPhase PhaseOf(const LegTerrainState& leg) {
   }
 }
 
+// the balances' configuration: the yaw read per step group while the movement level walks
+BalanceConfig PostureConfig(const ControllerConfig& config) {
+  BalanceConfig posture = config.posture;
+  if (config.levels.movement && config.movement.yaw_per_step_group) {
+    posture.yaw_per_step_group = true;
+  }
+  return posture;
+}
+
 }  // namespace
 
 Controller::Controller(const RobotModel& robot, const ControllerConfig& config)
     : robot_(robot),
       config_(config),
-      balances_(robot, config.posture),
+      balances_(robot, PostureConfig(config)),
       terrain_(robot, config.terrain),
       movement_(robot, config.movement),
       drive_(robot, config.drive) {

@@ -13,7 +13,8 @@ endfunction()
 terrapod_test(model_tests unit model/leg_kinematics_test.cc model/robot_model_test.cc
   model/reach_test.cc)
 terrapod_test(posture_tests unit posture/rigid_transform_test.cc posture/posture_distance_test.cc
-  posture/optimal_posture_test.cc posture/balances_test.cc posture/two_joint_balances_test.cc)
+  posture/optimal_posture_test.cc posture/balances_test.cc posture/two_joint_balances_test.cc
+  posture/step_groups_test.cc)
 terrapod_test(io_tests unit io/robot_file_test.cc io/scenario_file_test.cc
   io/gait_diagram_test.cc io/sensing_report_test.cc io/scenario_sweep_test.cc
   io/expectation_reader_test.cc)

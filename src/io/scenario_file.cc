@@ -541,11 +541,12 @@ StepOrder ReadStepOrder(const YamlReader& list, const RobotModel& robot) {
 
 MovementConfig ReadMovement(const YamlReader& map, const RobotModel& robot, MovementConfig config) {
   map.ExpectKeys({"start_both_tokens", "start_token_holders", "step_order", "stroke", "step_height",
-                  "step_speed", "latch_support"});
+                  "step_speed", "latch_support", "yaw_per_step_group"});
   config.stroke = Checked(map, "stroke", kStroke, "m", config.stroke);
   config.step_height = Checked(map, "step_height", kStepLift, "m", config.step_height);
   config.step_speed = Checked(map, "step_speed", kLegSpeed, "m/s", config.step_speed);
   config.latch_support = map.BoolOr("latch_support", config.latch_support);
+  config.yaw_per_step_group = map.BoolOr("yaw_per_step_group", config.yaw_per_step_group);
   const YamlReader both = map["start_both_tokens"];
   const YamlReader holders = map["start_token_holders"];
   const YamlReader order = map["step_order"];

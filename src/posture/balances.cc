@@ -1,6 +1,6 @@
 #include "terrapod/posture/balances.h"
 
-#include <Eigen/Cholesky>
+#include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -47,6 +47,13 @@ Balances::Balances(const RobotModel& robot, const BalanceConfig& config)
     }
     if (method_ != BalanceMethod::kFull) levers_[i] = LeversAtReference(robot.legs[i]);
   }
+  yaw_levers_ = config.yaw_per_step_group ? StepGroupYawLevers(robot) : WholeBodyYawLevers(robot);
+}
+
+void Balances::YawPerStepGroup(const std::array<double, kMaxLegs>& d, Vec6& g) const noexcept {
+  for (int i = 0; i < robot_.leg_count; ++i) {
+    g[kPhi] -= 2.0 * (yaw_levers_[i] - reference_.p_BF[i].y()) * d[i];
+  }
 }
 
 Vec6 Balances::Gradient(const PostureCommand& command, const Vec6& bias,
@@ -67,13 +74,17 @@ Vec6 Balances::Gradient(const PostureCommand& command, const Vec6& bias,
       target.p_BF[i] = r - RestrictedDisplacement(bias, r, r, eq13);
     }
   }
+  std::array<double, kMaxLegs> d{};  // each foot's offset along x from its target
   if (!eq13) {
     Posture feet = command.feet;
     for (int i = 0; i < robot_.leg_count; ++i) {
       if (height_free[i]) feet.p_BF[i].z() = target.p_BF[i].z();
+      d[i] = feet.p_BF[i].x() - target.p_BF[i].x();
     }
-    return method_ == BalanceMethod::kFull ? DistanceGradient(feet, target)
-                                           : DistanceGradientXZ(feet, target);
+    Vec6 g = method_ == BalanceMethod::kFull ? DistanceGradient(feet, target)
+                                             : DistanceGradientXZ(feet, target);
+    YawPerStepGroup(d, g);
+    return g;
   }
   // eq. 12, with each foot's offset from the displaced target: d = L alpha + (r - target)
   std::array<double, kMaxLegs> alpha{}, beta{};
@@ -86,7 +97,10 @@ Vec6 Balances::Gradient(const PostureCommand& command, const Vec6& bias,
                   ? 0.0
                   : l.sign_beta * (command.q[i][1] - leg.q_reference[1]) + shift.z() / l.l_beta;
   }
-  return DistanceGradientJointAngles(reference_, alpha, beta, levers_);
+  Vec6 g = DistanceGradientJointAngles(reference_, alpha, beta, levers_);
+  for (int i = 0; i < robot_.leg_count; ++i) d[i] = levers_[i].l_alpha * alpha[i];
+  YawPerStepGroup(d, g);
+  return g;
 }
 
 Mat6 Balances::Hessian(const PostureCommand& command, const LegMask& moves) const noexcept {
@@ -113,6 +127,13 @@ Mat6 Balances::Hessian(const PostureCommand& command, const LegMask& moves) cons
     h.bottomRightCorner<3, 3>() << S(0, 0) + S(1, 1), -S(1, 2), -S(0, 2),  //
         -S(1, 2), S(0, 0) + S(2, 2), -S(0, 1),                             //
         -S(0, 2), -S(0, 1), S(1, 1) + S(2, 2);
+    for (int i = 0; i < robot_.leg_count; ++i) {
+      if (!moves[i]) continue;
+      const Vec3& p = command.feet.p_BF[i];
+      Vec6 x_row;  // the gesture's x displacement of foot i (eq. 5)
+      x_row << 1, 0, 0, -p.y(), p.z(), 0;
+      AddYawPerStepGroup(i, x_row, h);
+    }
     return 2.0 * h;
   }
   // 2-joint variants: D_i has only an x row and a z row (eqs. 7 and 13)
@@ -125,8 +146,13 @@ Mat6 Balances::Hessian(const PostureCommand& command, const LegMask& moves) cons
     x_row << 1, 0, 0, -r.y(), eq13 ? r.z() : p.z(), 0;
     z_row << 0, 0, 1, 0, -(eq13 ? r.x() : p.x()), r.y();
     h.noalias() += x_row * x_row.transpose() + z_row * z_row.transpose();
+    AddYawPerStepGroup(i, x_row, h);
   }
   return 2.0 * h;
+}
+
+void Balances::AddYawPerStepGroup(int leg, const Vec6& x_row, Mat6& h) const noexcept {
+  h.row(kPhi) -= (yaw_levers_[leg] - reference_.p_BF[leg].y()) * x_row.transpose();
 }
 
 Vec3 Balances::FootDisplacement(const Vec6& step, int leg,
@@ -207,7 +233,8 @@ BalanceTick Balances::Step(PostureCommand& command, const Vec6& bias, const LegM
     }
   }
   if (config_.coupled) {
-    tick.step = -dt * config_.rate.cwiseProduct(hessian.ldlt().solve(tick.gradient));
+    // not symmetric with the yaw fitted per step group: LU rather than LDL^T
+    tick.step = -dt * config_.rate.cwiseProduct(hessian.partialPivLu().solve(tick.gradient));
   } else {
     tick.step = -dt * config_.rate.cwiseProduct(tick.gradient.cwiseQuotient(hessian.diagonal()));
   }

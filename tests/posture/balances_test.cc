@@ -133,6 +133,27 @@ TEST_P(FullBalances, StepsRespectServoSpeedAndJointLimits) {
 INSTANTIATE_TEST_SUITE_P(ThreeJointRobots, FullBalances,
                          ::testing::Values("hexapod3", "quadruped3"));
 
+// The full balances read per step group: hexapod3's tripod 1, 4, 5 offset 2 cm forward
+// together reads as an advance and no yaw (the paper's sums: a yaw too); a rigid yaw of all the
+// feet reads as the paper's does.
+TEST(FullBalancesPerStepGroup, ATripodOffsetTogetherReadsAsNoYawARigidYawAsThePapers) {
+  const RobotModel robot = ShippedRobot("hexapod3");
+  BalanceConfig per_group;
+  per_group.yaw_per_step_group = true;
+  const Balances paper(robot, BalanceConfig{});
+  const Balances fitted(robot, per_group);
+  PostureCommand tripod, yawed;
+  tripod.feet = yawed.feet = paper.reference();
+  for (int i : {0, 3, 4}) tripod.feet.p_BF[i].x() += 0.02;
+  const Mat3 R = RotationOf((Vec6() << 0, 0, 0, 0.05, 0, 0).finished());
+  for (int i = 0; i < robot.leg_count; ++i) yawed.feet.p_BF[i] = R * yawed.feet.p_BF[i];
+  EXPECT_GT(std::abs(paper.Gradient(tripod)[kPhi]), 1e-3);
+  EXPECT_NEAR(fitted.Gradient(tripod)[kPhi], 0.0, 1e-12);
+  EXPECT_NEAR(fitted.Gradient(tripod)[kX], paper.Gradient(tripod)[kX], 1e-12);
+  EXPECT_NEAR(fitted.Gradient(yawed)[kPhi], paper.Gradient(yawed)[kPhi], 1e-9);
+  EXPECT_GT(std::abs(paper.Gradient(yawed)[kPhi]), 1e-3);
+}
+
 TEST(Balances, FullVariantRefusesTwoJointLegs) {
   BalanceConfig config;
   config.method = BalanceMethod::kFull;

@@ -75,6 +75,28 @@ class TwoJointBalances : public ::testing::TestWithParam<Variant> {
   BalanceConfig config_;
 };
 
+// A tripod (legs 1, 4, 5: two feet on the left, one on the right) offset 2 cm forward together,
+// as the swinging tripod's feet are. The paper's sums read it as a yaw as well as an advance;
+// read per step group, as an advance alone, as large as the paper's.
+TEST(TwoJointBalancesPerStepGroup, ATripodOffsetTogetherReadsAsAnAdvanceAndNoYaw) {
+  const RobotModel robot = ShippedRobot("genghis2");
+  std::array<JointAngles, kMaxLegs> q{};
+  for (int i = 0; i < robot.leg_count; ++i) {
+    const JointAngleLevers levers = LeversAtReference(robot.legs[i]);
+    q[i] = robot.legs[i].q_reference;
+    if (i == 0 || i == 3 || i == 4) q[i][0] += levers.sign_alpha * 0.02 / levers.l_alpha;
+  }
+  const PostureCommand command = testing::CommandFromAngles(robot, q);
+  BalanceConfig per_group;
+  per_group.yaw_per_step_group = true;
+  const Vec6 paper = Balances(robot, BalanceConfig{}).Gradient(command);
+  const Vec6 fitted = Balances(robot, per_group).Gradient(command);
+  EXPECT_GT(std::abs(paper[kPhi]), 1e-3);
+  EXPECT_NEAR(fitted[kPhi], 0.0, 1e-12);
+  EXPECT_NEAR(fitted[kX], paper[kX], 1e-12);
+  EXPECT_GT(fitted[kX], 0.1);  // 2 * 3 feet * 2 cm
+}
+
 TEST(TwoJointBalancesSelection, GenghisUsesTheJointAngleApproximations) {
   const Balances balances(ShippedRobot("genghis2"), BalanceConfig{});
   EXPECT_EQ(balances.method(), BalanceMethod::kJointAngles);

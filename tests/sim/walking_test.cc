@@ -2,6 +2,9 @@
 // check of the movement level (issue 5 holds the paper's walking experiments).
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <vector>
+
 #include "shipped_scenario.h"
 #include "sim/scenario_runner.h"
 
@@ -91,6 +94,58 @@ TEST(WalksOnFlatGroundGenghis2,
   EXPECT_GT(r.metrics.mean_speed, 0.028);
 }
 
+// Each leg's mean step along x in the body frame, from its foot's commanded position at lift-off
+// to where it was set down, over the steps begun after 8 s (the gait settled).
+std::vector<double> MeanStepLengths(const Scenario& scenario) {
+  std::array<double, kMaxLegs> lifted_at{}, sum{};
+  std::array<int, kMaxLegs> count{};
+  std::array<LegPhase, kMaxLegs> previous{};
+  int legs = 0;
+  RunScenario(scenario, [&](const TickView& tick) {
+    legs = tick.frame.leg_count;
+    for (int i = 0; i < tick.frame.leg_count; ++i) {
+      const LegPhase phase = tick.state.phase[i];
+      const double x = tick.state.command.feet.p_BF[i].x();
+      if (previous[i] == LegPhase::kSupport && phase == LegPhase::kLift && tick.t > 8.0) {
+        lifted_at[i] = x;
+        ++count[i];
+      }
+      if (previous[i] != LegPhase::kSupport && phase == LegPhase::kSupport && count[i] > 0) {
+        sum[i] += x - lifted_at[i];
+      }
+      previous[i] = phase;
+    }
+  });
+  std::vector<double> mean;
+  for (int i = 0; i < legs; ++i) mean.push_back(count[i] > 0 ? sum[i] / count[i] : 0.0);
+  return mean;
+}
+
+// The paper's yaw balance reads a tripod's feet offset together as a yaw (two feet on one side,
+// one on the other), so each half cycle the body yaws toward the swinging tripod and back, and
+// the lone leg of each tripod on its side is carried twice as far as its partners: genghis2's
+// middle legs step about 6 cm, the others about 3 (1.9 to 2 times their partners' when written).
+// Read per step group, each tripod's legs step alike (0.95 to 0.97).
+TEST(YawPerStepGroupGenghis2, EachTripodsLegsStepAlikeWhereThePapersSumsDoubleItsLoneLeg) {
+  // legs 4 and 3 (0-based 3, 2): the lone legs of tripods 1-4-5 and 2-3-6 on their sides
+  const auto lone_over_partners = [](const std::vector<double>& steps, int lone, int a, int b) {
+    return steps[lone] / ((steps[a] + steps[b]) / 2);
+  };
+  const auto cm = [](const std::vector<double>& steps) {
+    std::string text;
+    for (double step : steps) text += std::to_string(step * 100) + " ";
+    return text + "cm";
+  };
+  const std::vector<double> paper = MeanStepLengths(LoadShippedScenario("walking/flat-genghis2"));
+  const std::vector<double> per_group =
+      MeanStepLengths(LoadShippedScenario("walking/flat-genghis2-yaw-per-step-group"));
+  for (double step : per_group) EXPECT_GT(step, 0.02) << cm(per_group);
+  EXPECT_GT(lone_over_partners(paper, 3, 0, 4), 1.6) << cm(paper);
+  EXPECT_GT(lone_over_partners(paper, 2, 1, 5), 1.6) << cm(paper);
+  EXPECT_NEAR(lone_over_partners(per_group, 3, 0, 4), 1.0, 0.2) << cm(per_group);
+  EXPECT_NEAR(lone_over_partners(per_group, 2, 1, 5), 1.0, 0.2) << cm(per_group);
+}
+
 // Four legs: the stricter rule. Never two legs stepping at once (lifted, swinging forward or
 // skipping, by the controller's phases; a supporting foot reaching down under ground
 // accommodation is not a step), every leg steps, the body advances, and the robot does not
@@ -141,10 +196,10 @@ TEST(WalksOnFlatGroundQuadruped3, AndClimbsAFourCentimetreStep) {
 // The paper's prediction for foot switches: at least three times load sensing's speed on smooth
 // ground, for the paper's slow descent. With the balances' default foot speed limit (0.05 m/s)
 // genghis2-contacts walks less than twice as fast as genghis2 with that descent (3.01 against
-// 1.73 cm/s in the eighteenth session): its steps are quick, but the body lags them. Both allowed 0.15 m/s
-// (posture_level.max_foot_speed), and the load-sensing robot's steps descending at the paper's
-// 0.05 m/s between readings, the same robot with switches walks at least three times as fast,
-// and neither falls. (terrapod's default descent between readings, 0.065 m/s, makes the
+// 1.73 cm/s in the eighteenth session): its steps are quick, but the body lags them. Both allowed
+// 0.15 m/s (posture_level.max_foot_speed), and the load-sensing robot's steps descending at the
+// paper's 0.05 m/s between readings, the same robot with switches walks at least three times as
+// fast, and neither falls. (terrapod's default descent between readings, 0.065 m/s, makes the
 // load-sensing robot itself faster: see WalksOnFlatGroundGenghis2.)
 TEST(FootSwitches, WithFastBalancesGenghis2WalksThreeTimesAsFastWithThemAsWithLoadSensing) {
   const RunResult load = RunScenario(LoadShippedScenario("walking/flat-genghis2-fast-balances"));

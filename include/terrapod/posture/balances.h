@@ -25,6 +25,7 @@
 #include "terrapod/posture/posture.h"
 #include "terrapod/posture/posture_distance.h"
 #include "terrapod/posture/rigid_transform.h"
+#include "terrapod/posture/step_groups.h"
 
 namespace terrapod {
 
@@ -43,6 +44,11 @@ struct BalanceConfig {
   // cross-talk between x and pitch (feet below the body) and so the transient deformation of
   // the polygon on 2-joint legs.
   bool coupled = false;
+  // true: the yaw balance reads each step group's own rotation (posture/step_groups.h), so a
+  // tripod's feet offset together do not read as a yaw; false: the paper's sum over all feet,
+  // whose optimum is the posture closest to the reference. The controller sets it while the
+  // movement level walks (MovementConfig::yaw_per_step_group).
+  bool yaw_per_step_group = false;
 };
 
 using LegMask = std::array<bool, kMaxLegs>;
@@ -97,12 +103,18 @@ class Balances {
   Vec3 FootDisplacement(const Vec6& step, int leg, const PostureCommand& command) const noexcept;
   // curvature of D with respect to the gesture, counting only the moving feet
   Mat6 Hessian(const PostureCommand& command, const LegMask& moves) const noexcept;
+  // the yaw component of the gradient from the paper's levers to yaw_levers_, given each
+  // foot's x offset d from its target
+  void YawPerStepGroup(const std::array<double, kMaxLegs>& d, Vec6& g) const noexcept;
+  // the same for the curvature: foot `leg` moves, x_row its x displacement per unit gesture
+  void AddYawPerStepGroup(int leg, const Vec6& x_row, Mat6& h) const noexcept;
 
   RobotModel robot_;
   BalanceConfig config_;
   BalanceMethod method_;
   Posture reference_;
   std::array<JointAngleLevers, kMaxLegs> levers_{};
+  YawLevers yaw_levers_{};  // the yaw balance's lever on each foot's x offset
 };
 
 const char* ToString(BalanceMethod method);

@@ -39,7 +39,7 @@ terrapod_test(scenario_tests scenario sim/scenario_run_test.cc sim/terrain_adapt
 set(bad ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad)
 set(expect ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_bad_input.sh)
 foreach(case unknown-key wrong-type unknown-terrain out-of-range missing-robot syntax
-    level-not-built nan neighbours-both-tokens unknown-measure)
+    level-not-built nan neighbours-both-tokens unknown-measure not-a-bool)
   add_test(NAME cli.run_rejects.${case}
     COMMAND ${expect} "${case}.yaml" $<TARGET_FILE:terrapod> run ${bad}/${case}.yaml)
   set_tests_properties(cli.run_rejects.${case} PROPERTIES LABELS scenario)

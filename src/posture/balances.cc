@@ -51,6 +51,7 @@ Balances::Balances(const RobotModel& robot, const BalanceConfig& config)
 }
 
 void Balances::YawPerStepGroup(const std::array<double, kMaxLegs>& d, Vec6& g) const noexcept {
+  if (!config_.yaw_per_step_group) return;  // the paper's levers: nothing to change
   for (int i = 0; i < robot_.leg_count; ++i) {
     g[kPhi] -= 2.0 * (yaw_levers_[i] - reference_.p_BF[i].y()) * d[i];
   }
@@ -127,7 +128,7 @@ Mat6 Balances::Hessian(const PostureCommand& command, const LegMask& moves) cons
     h.bottomRightCorner<3, 3>() << S(0, 0) + S(1, 1), -S(1, 2), -S(0, 2),  //
         -S(1, 2), S(0, 0) + S(2, 2), -S(0, 1),                             //
         -S(0, 2), -S(0, 1), S(1, 1) + S(2, 2);
-    for (int i = 0; i < robot_.leg_count; ++i) {
+    for (int i = 0; config_.yaw_per_step_group && i < robot_.leg_count; ++i) {
       if (!moves[i]) continue;
       const Vec3& p = command.feet.p_BF[i];
       Vec6 x_row;  // the gesture's x displacement of foot i (eq. 5)
@@ -146,7 +147,7 @@ Mat6 Balances::Hessian(const PostureCommand& command, const LegMask& moves) cons
     x_row << 1, 0, 0, -r.y(), eq13 ? r.z() : p.z(), 0;
     z_row << 0, 0, 1, 0, -(eq13 ? r.x() : p.x()), r.y();
     h.noalias() += x_row * x_row.transpose() + z_row * z_row.transpose();
-    AddYawPerStepGroup(i, x_row, h);
+    if (config_.yaw_per_step_group) AddYawPerStepGroup(i, x_row, h);
   }
   return 2.0 * h;
 }

@@ -124,7 +124,8 @@ std::vector<double> MeanStepLengths(const Scenario& scenario) {
 // The paper's yaw balance reads a tripod's feet offset together as a yaw (two feet on one side,
 // one on the other), so each half cycle the body yaws toward the swinging tripod and back, and
 // the lone leg of each tripod on its side is carried twice as far as its partners: genghis2's
-// middle legs step about 6 cm, the others about 3 (1.9 to 2 times their partners' when written).
+// middle legs step about 6 cm, the others about 3 (about 1.9 times their partners' when written,
+// from the controller's phases in the tick log).
 // Read per step group, each tripod's legs step alike (0.95 to 0.97).
 TEST(YawPerStepGroupGenghis2, EachTripodsLegsStepAlikeWhereThePapersSumsDoubleItsLoneLeg) {
   // legs 4 and 3 (0-based 3, 2): the lone legs of tripods 1-4-5 and 2-3-6 on their sides

@@ -336,12 +336,14 @@ std::vector<LegMove> ReadLegMoves(const YamlReader& list, int leg_count) {
   return moves;
 }
 
-// how fast the balances may move the feet, and how fast they close on the optimum
+// how fast the balances may move the feet, how fast they close on the optimum, and whether
+// they are solved together
 BalanceConfig ReadPostureLevel(const YamlReader& map, BalanceConfig config) {
-  map.ExpectKeys({"max_foot_speed", "rate"});
+  map.ExpectKeys({"max_foot_speed", "rate", "coupled"});
   config.max_foot_speed =
       Checked(map, "max_foot_speed", kMaxFootSpeed, "m/s", config.max_foot_speed);
   if (map["rate"].present()) config.rate.setConstant(Checked(map["rate"], kBalanceRate, "1/s"));
+  config.coupled = map.BoolOr("coupled", config.coupled);
   return config;
 }
 

@@ -246,6 +246,8 @@ TEST(ScenarioFile, ThePostureLevelSetsTheBalancesSpeedLimitAndRate) {
   const Scenario one = Parse(kMinimal + "posture_level: {rate: 4}\n");
   EXPECT_EQ(one.posture_level.max_foot_speed, defaults.max_foot_speed);
   EXPECT_EQ(one.posture_level.method, defaults.method);
+  EXPECT_FALSE(one.posture_level.coupled);
+  EXPECT_TRUE(Parse(kMinimal + "posture_level: {coupled: true}\n").posture_level.coupled);
 }
 
 TEST(ScenarioFileRejects, APostureLevelOutOfRangeOrUnknown) {
@@ -257,7 +259,8 @@ TEST(ScenarioFileRejects, APostureLevelOutOfRangeOrUnknown) {
   for (const std::string bad : {"{rate: 0}", "{rate: 101}", "{rate: -.inf}"}) {
     EXPECT_TRUE(RejectsAt(kMinimal + "posture_level: " + bad + "\n", 3, "posture_level.rate"));
   }
-  EXPECT_TRUE(RejectsAt(kMinimal + "posture_level: {coupled: true}\n", 3, "posture_level.coupled"));
+  EXPECT_TRUE(RejectsAt(kMinimal + "posture_level: {coupled: 1}\n", 3, "posture_level.coupled"));
+  EXPECT_TRUE(RejectsAt(kMinimal + "posture_level: {method: full}\n", 3, "posture_level.method"));
 }
 
 TEST(ScenarioFile, TheTerrainLevelAndMovementNumbersAreRead) {
@@ -267,7 +270,7 @@ TEST(ScenarioFile, TheTerrainLevelAndMovementNumbersAreRead) {
                            "collision_lag: 0.01, paused_step_descent_speed: 0.06, "
                            "trial_depth: 0.08, deep_foothold_readings: 5, skip_patience: 5}\n"
                            "movement: {stroke: 0.08, step_height: 0.04, step_speed: 0.5, "
-                           "latch_support: false}\n");
+                           "latch_support: false, yaw_per_step_group: true}\n");
   EXPECT_EQ(s.terrain_level.support_fraction, 0.4);
   EXPECT_EQ(s.terrain_level.descent_speed, 0.1);
   EXPECT_EQ(s.terrain_level.search_step, 0.03);
@@ -283,6 +286,7 @@ TEST(ScenarioFile, TheTerrainLevelAndMovementNumbersAreRead) {
   EXPECT_EQ(s.movement.step_height, 0.04);
   EXPECT_EQ(s.movement.step_speed, 0.5);
   EXPECT_FALSE(s.movement.latch_support);
+  EXPECT_TRUE(s.movement.yaw_per_step_group);
   EXPECT_EQ(s.movement.step_order.length, 0);
   EXPECT_FALSE(s.movement.start_token_holders.has_value());
   const Scenario plain = Parse(kMinimal);
@@ -290,6 +294,7 @@ TEST(ScenarioFile, TheTerrainLevelAndMovementNumbersAreRead) {
   // genghis2's feet reach 4.8 cm ahead and behind: its default stroke is kept within that
   EXPECT_NEAR(plain.movement.stroke, kStrokeReachFraction * 0.0482, 0.002);
   EXPECT_TRUE(plain.movement.latch_support);
+  EXPECT_FALSE(plain.movement.yaw_per_step_group);
 }
 
 // A robot file's walking defaults (octopod3 and genghis2 have them) are a walking scenario's

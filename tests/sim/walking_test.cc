@@ -147,6 +147,18 @@ TEST(YawPerStepGroupGenghis2, EachTripodsLegsStepAlikeWhereThePapersSumsDoubleIt
   EXPECT_NEAR(lone_over_partners(per_group, 2, 1, 5), 1.0, 0.2) << cm(per_group);
 }
 
+// genghis2-contacts with the yaw read per step group and the balances solved together: the
+// tripods step as groups and by the ground truth no foot beside a stepping one leaves the
+// ground (the defaults: 3.0 cm/s with 163 to 210 Rule 1 ticks), at more than 4 cm/s (4.30 to
+// 4.31 from 3 starts when written).
+TEST(WalksOnFlatGroundGenghis2Contacts, SteadyKeepsRuleOneByTheGroundTruthAboveFourCentimetres) {
+  const RunResult r = RunScenario(LoadShippedScenario("walking/flat-genghis2-contacts-steady"));
+  RecordProperty("mean_speed_cm_s", std::to_string(r.metrics.mean_speed * 100));
+  EXPECT_FALSE(r.metrics.fell);
+  EXPECT_EQ(r.metrics.rule1_violations, 0);
+  EXPECT_GT(r.metrics.mean_speed, 0.04);
+}
+
 // Four legs: the stricter rule. Never two legs stepping at once (lifted, swinging forward or
 // skipping, by the controller's phases; a supporting foot reaching down under ground
 // accommodation is not a step), every leg steps, the body advances, and the robot does not

@@ -25,12 +25,11 @@ LegPhase PhaseOf(const LegTerrainState& leg) {
   }
 }
 
-// the balances' configuration: the yaw read per step group while the movement level walks
+// the balances' configuration: the yaw is read per step group only while the movement level
+// steps the legs in groups; posture control alone reaches the posture closest to the reference
 BalanceConfig PostureConfig(const ControllerConfig& config) {
   BalanceConfig posture = config.posture;
-  if (config.levels.movement && config.movement.yaw_per_step_group) {
-    posture.yaw_per_step_group = true;
-  }
+  posture.yaw_per_step_group &= config.levels.movement;
   return posture;
 }
 

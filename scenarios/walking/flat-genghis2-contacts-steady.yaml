@@ -10,8 +10,7 @@ levels: {posture: true, terrain: true, movement: true, drive: false}
 commands:
   - {t: 0, speed: 1, turn: 0}
 goal: none
-posture_level: {coupled: true}
-movement: {yaw_per_step_group: true}
+posture_level: {coupled: true, yaw_per_step_group: true}
 expect:
   fell: false
   rule1_violations: {equals: 0}

@@ -1,4 +1,4 @@
-# flat-genghis2 with the yaw balance read per step group (movement.yaw_per_step_group): the
+# flat-genghis2 with the yaw balance read per step group (posture_level.yaw_per_step_group): the
 # tripods, two feet on one side and one on the other, no longer yaw the body back and forth, and
 # every leg strokes alike (the paper's sums: the middle legs twice as far as the others).
 # docs/walking-experiments.md, "Twentieth session".
@@ -9,5 +9,4 @@ levels: {posture: true, terrain: true, movement: true, drive: false}
 commands:
   - {t: 0, speed: 1, turn: 0}
 goal: none
-movement:
-  yaw_per_step_group: true
+posture_level: {yaw_per_step_group: true}

@@ -336,14 +336,15 @@ std::vector<LegMove> ReadLegMoves(const YamlReader& list, int leg_count) {
   return moves;
 }
 
-// how fast the balances may move the feet, how fast they close on the optimum, and whether
-// they are solved together
+// how fast the balances may move the feet, how fast they close on the optimum, whether they
+// are solved together and how the yaw balance reads the feet
 BalanceConfig ReadPostureLevel(const YamlReader& map, BalanceConfig config) {
-  map.ExpectKeys({"max_foot_speed", "rate", "coupled"});
+  map.ExpectKeys({"max_foot_speed", "rate", "coupled", "yaw_per_step_group"});
   config.max_foot_speed =
       Checked(map, "max_foot_speed", kMaxFootSpeed, "m/s", config.max_foot_speed);
   if (map["rate"].present()) config.rate.setConstant(Checked(map["rate"], kBalanceRate, "1/s"));
   config.coupled = map.BoolOr("coupled", config.coupled);
+  config.yaw_per_step_group = map.BoolOr("yaw_per_step_group", config.yaw_per_step_group);
   return config;
 }
 
@@ -543,12 +544,11 @@ StepOrder ReadStepOrder(const YamlReader& list, const RobotModel& robot) {
 
 MovementConfig ReadMovement(const YamlReader& map, const RobotModel& robot, MovementConfig config) {
   map.ExpectKeys({"start_both_tokens", "start_token_holders", "step_order", "stroke", "step_height",
-                  "step_speed", "latch_support", "yaw_per_step_group"});
+                  "step_speed", "latch_support"});
   config.stroke = Checked(map, "stroke", kStroke, "m", config.stroke);
   config.step_height = Checked(map, "step_height", kStepLift, "m", config.step_height);
   config.step_speed = Checked(map, "step_speed", kLegSpeed, "m/s", config.step_speed);
   config.latch_support = map.BoolOr("latch_support", config.latch_support);
-  config.yaw_per_step_group = map.BoolOr("yaw_per_step_group", config.yaw_per_step_group);
   const YamlReader both = map["start_both_tokens"];
   const YamlReader holders = map["start_token_holders"];
   const YamlReader order = map["step_order"];

@@ -51,7 +51,6 @@ Balances::Balances(const RobotModel& robot, const BalanceConfig& config)
 }
 
 void Balances::YawPerStepGroup(const std::array<double, kMaxLegs>& d, Vec6& g) const noexcept {
-  if (!config_.yaw_per_step_group) return;  // the paper's levers: nothing to change
   for (int i = 0; i < robot_.leg_count; ++i) {
     g[kPhi] -= 2.0 * (yaw_levers_[i] - reference_.p_BF[i].y()) * d[i];
   }
@@ -80,11 +79,13 @@ Vec6 Balances::Gradient(const PostureCommand& command, const Vec6& bias,
     Posture feet = command.feet;
     for (int i = 0; i < robot_.leg_count; ++i) {
       if (height_free[i]) feet.p_BF[i].z() = target.p_BF[i].z();
-      d[i] = feet.p_BF[i].x() - target.p_BF[i].x();
     }
     Vec6 g = method_ == BalanceMethod::kFull ? DistanceGradient(feet, target)
                                              : DistanceGradientXZ(feet, target);
-    YawPerStepGroup(d, g);
+    if (config_.yaw_per_step_group) {
+      for (int i = 0; i < robot_.leg_count; ++i) d[i] = feet.p_BF[i].x() - target.p_BF[i].x();
+      YawPerStepGroup(d, g);
+    }
     return g;
   }
   // eq. 12, with each foot's offset from the displaced target: d = L alpha + (r - target)
@@ -99,8 +100,10 @@ Vec6 Balances::Gradient(const PostureCommand& command, const Vec6& bias,
                   : l.sign_beta * (command.q[i][1] - leg.q_reference[1]) + shift.z() / l.l_beta;
   }
   Vec6 g = DistanceGradientJointAngles(reference_, alpha, beta, levers_);
-  for (int i = 0; i < robot_.leg_count; ++i) d[i] = levers_[i].l_alpha * alpha[i];
-  YawPerStepGroup(d, g);
+  if (config_.yaw_per_step_group) {
+    for (int i = 0; i < robot_.leg_count; ++i) d[i] = levers_[i].l_alpha * alpha[i];
+    YawPerStepGroup(d, g);
+  }
   return g;
 }
 

@@ -247,7 +247,11 @@ TEST(ScenarioFile, ThePostureLevelSetsTheBalancesSpeedLimitAndRate) {
   EXPECT_EQ(one.posture_level.max_foot_speed, defaults.max_foot_speed);
   EXPECT_EQ(one.posture_level.method, defaults.method);
   EXPECT_FALSE(one.posture_level.coupled);
-  EXPECT_TRUE(Parse(kMinimal + "posture_level: {coupled: true}\n").posture_level.coupled);
+  EXPECT_FALSE(one.posture_level.yaw_per_step_group);
+  const Scenario set =
+      Parse(kMinimal + "posture_level: {coupled: true, yaw_per_step_group: true}\n");
+  EXPECT_TRUE(set.posture_level.coupled);
+  EXPECT_TRUE(set.posture_level.yaw_per_step_group);
 }
 
 TEST(ScenarioFileRejects, APostureLevelOutOfRangeOrUnknown) {
@@ -270,7 +274,7 @@ TEST(ScenarioFile, TheTerrainLevelAndMovementNumbersAreRead) {
                            "collision_lag: 0.01, paused_step_descent_speed: 0.06, "
                            "trial_depth: 0.08, deep_foothold_readings: 5, skip_patience: 5}\n"
                            "movement: {stroke: 0.08, step_height: 0.04, step_speed: 0.5, "
-                           "latch_support: false, yaw_per_step_group: true}\n");
+                           "latch_support: false}\n");
   EXPECT_EQ(s.terrain_level.support_fraction, 0.4);
   EXPECT_EQ(s.terrain_level.descent_speed, 0.1);
   EXPECT_EQ(s.terrain_level.search_step, 0.03);
@@ -286,7 +290,6 @@ TEST(ScenarioFile, TheTerrainLevelAndMovementNumbersAreRead) {
   EXPECT_EQ(s.movement.step_height, 0.04);
   EXPECT_EQ(s.movement.step_speed, 0.5);
   EXPECT_FALSE(s.movement.latch_support);
-  EXPECT_TRUE(s.movement.yaw_per_step_group);
   EXPECT_EQ(s.movement.step_order.length, 0);
   EXPECT_FALSE(s.movement.start_token_holders.has_value());
   const Scenario plain = Parse(kMinimal);
@@ -294,7 +297,6 @@ TEST(ScenarioFile, TheTerrainLevelAndMovementNumbersAreRead) {
   // genghis2's feet reach 4.8 cm ahead and behind: its default stroke is kept within that
   EXPECT_NEAR(plain.movement.stroke, kStrokeReachFraction * 0.0482, 0.002);
   EXPECT_TRUE(plain.movement.latch_support);
-  EXPECT_FALSE(plain.movement.yaw_per_step_group);
 }
 
 // A robot file's walking defaults (octopod3 and genghis2 have them) are a walking scenario's

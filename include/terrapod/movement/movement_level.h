@@ -71,11 +71,6 @@ struct MovementConfig {
   std::optional<std::array<int, kMaxLegs>> start_token_holders;
   // Imposed for the whole run; every leg must appear in it.
   StepOrder step_order;
-  // true: while walking, the yaw balance reads each step group's own rotation (BalanceConfig's
-  // yaw_per_step_group, posture/step_groups.h), so a tripod half a stroke from the other does
-  // not yaw the body back and forth. Off by default: on genghis2 it steadies the tripod on
-  // smooth ground but climbs steps worse (docs/walking-experiments.md, "Twentieth session").
-  bool yaw_per_step_group = false;
 };
 
 struct MovementState {

@@ -46,8 +46,9 @@ struct BalanceConfig {
   bool coupled = false;
   // true: the yaw balance reads each step group's own rotation (posture/step_groups.h), so a
   // tripod's feet offset together do not read as a yaw; false: the paper's sum over all feet,
-  // whose optimum is the posture closest to the reference. The controller sets it while the
-  // movement level walks (MovementConfig::yaw_per_step_group).
+  // whose optimum is the posture closest to the reference. The controller uses it only while
+  // the movement level runs. Off by default: on genghis2 it steadies the tripod on smooth
+  // ground but climbs steps worse (docs/walking-experiments.md, "Twentieth session").
   bool yaw_per_step_group = false;
 };
 

@@ -2,5 +2,5 @@ name: bad
 robot: genghis2
 duration: 5
 levels: {posture: true, terrain: true, movement: true}
-movement:
+posture_level:
   yaw_per_step_group: sometimes

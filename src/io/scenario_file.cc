@@ -60,7 +60,8 @@ constexpr Range kSearchStep{.lo = 0, .hi = 0.2, .open_lo = true};
 constexpr Range kExtremeDescent{.lo = 0, .hi = 0.2};
 constexpr Range kCollisionLag{.lo = 0.002, .hi = 0.05};
 constexpr Range kSkipPatience{.lo = 0.1, .hi = 600};
-constexpr Range kTrialDepth{.lo = 0.01, .hi = 1};  // 1 m: no foothold is ever on trial
+constexpr Range kDescentFactor{.lo = 1, .hi = 10};  // 1: no faster descent high above
+constexpr Range kTrialDepth{.lo = 0.01, .hi = 1};   // 1 m: no foothold is ever on trial
 constexpr Range kCliffDrop{.lo = 0.01, .hi = 2};
 constexpr Range kBackOffTurn{.lo = 0, .hi = 3.15};
 constexpr int kMaxSearchPositions = 64;
@@ -363,13 +364,17 @@ TerrainConfig ReadTerrainLevel(const YamlReader& map, TerrainConfig config) {
   map.ExpectKeys({"ground_accommodation", "foothold_search", "leg_collision_avoidance",
                   "slope_adaptation", "slope_mode", "obstacle_avoidance", "extreme_situations",
                   "support_fraction", "descent_speed", "search_step", "search_positions",
-                  "extreme_descent", "collision_lag", "paused_step_descent_speed", "trial_depth",
-                  "deep_foothold_readings", "skip_patience"});
+                  "extreme_descent", "collision_lag", "paused_step_descent_speed",
+                  "paused_step_descent_high_factor", "trial_depth", "deep_foothold_readings",
+                  "skip_patience"});
   config.support_fraction =
       Checked(map, "support_fraction", kSupportFraction, "", config.support_fraction);
   config.descent_speed = Checked(map, "descent_speed", kLegSpeed, "m/s", config.descent_speed);
   config.paused_step_descent_speed =
       Checked(map, "paused_step_descent_speed", kLegSpeed, "m/s", config.paused_step_descent_speed);
+  config.paused_step_descent_high_factor =
+      Checked(map, "paused_step_descent_high_factor", kDescentFactor, "",
+              config.paused_step_descent_high_factor);
   config.search_step = Checked(map, "search_step", kSearchStep, "m", config.search_step);
   config.search_positions =
       CheckedInt(map, "search_positions", 0, kMaxSearchPositions, config.search_positions);

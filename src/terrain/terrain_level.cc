@@ -86,8 +86,7 @@ Vec6 TerrainLevel::Step(const SensorFrame& frame, double dt, PostureCommand& com
       default:
         if (!config_.ground_accommodation) break;
         if (s.mode == LegTerrainMode::kSupport && neighbour_stepping && !s.on_trial) break;
-        const double speed =
-            s.stepping && paused_descent_ ? config_.paused_step_descent_speed : descent;
+        const double speed = DescentSpeed(config_, paused_descent_, s, p, dt);
         if (AccommodateLeg(leg, levers_[i], speed, dt, s, q, p) && config_.foothold_search) {
           if (s.on_trial) {
             OnFootholdFailed(s, robot.Neighbours(i), state.legs);

@@ -47,6 +47,8 @@ TEST(SizeScaling, ScalesLengthsAndSpeedsAndLeavesTimesAnglesAndCounts) {
   EXPECT_EQ(posture.rate, p0.rate);
   EXPECT_DOUBLE_EQ(terrain.descent_speed, 2 * t0.descent_speed);
   EXPECT_DOUBLE_EQ(terrain.paused_step_descent_speed, 2 * t0.paused_step_descent_speed);
+  EXPECT_DOUBLE_EQ(terrain.paused_step_descent_high_margin, 2 * t0.paused_step_descent_high_margin);
+  EXPECT_EQ(terrain.paused_step_descent_high_factor, t0.paused_step_descent_high_factor);
   EXPECT_DOUBLE_EQ(terrain.search_step, 2 * t0.search_step);
   EXPECT_DOUBLE_EQ(terrain.trial_depth, 2 * t0.trial_depth);
   EXPECT_DOUBLE_EQ(terrain.collision_lag, 2 * t0.collision_lag);

@@ -272,7 +272,8 @@ TEST(ScenarioFile, TheTerrainLevelAndMovementNumbersAreRead) {
                            "terrain_level: {support_fraction: 0.4, descent_speed: 0.1, "
                            "search_step: 0.03, search_positions: 4, extreme_descent: 0, "
                            "collision_lag: 0.01, paused_step_descent_speed: 0.06, "
-                           "trial_depth: 0.08, deep_foothold_readings: 5, skip_patience: 5}\n"
+                           "paused_step_descent_high_factor: 1.5, trial_depth: 0.08, "
+                           "deep_foothold_readings: 5, skip_patience: 5}\n"
                            "movement: {stroke: 0.08, step_height: 0.04, step_speed: 0.5, "
                            "latch_support: false}\n");
   EXPECT_EQ(s.terrain_level.support_fraction, 0.4);
@@ -282,6 +283,7 @@ TEST(ScenarioFile, TheTerrainLevelAndMovementNumbersAreRead) {
   EXPECT_EQ(s.terrain_level.extreme_descent, 0.0);
   EXPECT_EQ(s.terrain_level.collision_lag, 0.01);
   EXPECT_EQ(s.terrain_level.paused_step_descent_speed, 0.06);
+  EXPECT_EQ(s.terrain_level.paused_step_descent_high_factor, 1.5);
   EXPECT_EQ(s.terrain_level.trial_depth, 0.08);
   EXPECT_EQ(s.terrain_level.deep_foothold_readings, 5);
   EXPECT_EQ(s.terrain_level.skip_patience, 5.0);
@@ -342,6 +344,8 @@ TEST(ScenarioFileRejects, TerrainLevelAndMovementNumbersOutOfRange) {
       {"terrain_level: {collision_lag: 0.001}", "terrain_level.collision_lag"},
       {"terrain_level: {collision_lag: 0.1}", "terrain_level.collision_lag"},
       {"terrain_level: {paused_step_descent_speed: 0}", "terrain_level.paused_step_descent_speed"},
+      {"terrain_level: {paused_step_descent_high_factor: 0.5}",
+       "terrain_level.paused_step_descent_high_factor"},
       {"terrain_level: {trial_depth: 0}", "terrain_level.trial_depth"},
       {"terrain_level: {skip_patience: 0}", "terrain_level.skip_patience"},
       {"terrain_level: {skip_patience: .inf}", "terrain_level.skip_patience"},

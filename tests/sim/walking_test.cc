@@ -94,6 +94,17 @@ TEST(WalksOnFlatGroundGenghis2,
   EXPECT_GT(r.metrics.mean_speed, 0.028);
 }
 
+// The same with its steps coming down twice as fast while well above the foothold they left
+// (terrain_level.paused_step_descent_high_factor: 2): faster, and still no foot beside a
+// stepping one off the ground (3.29 to 3.49 cm/s from 4 starts when written, against 2.91 to
+// 2.92; least margin 3.9 cm).
+TEST(WalksOnFlatGroundGenghis2, WithAFastStepDescentKeepsRuleOneAndWalksAboveThreePointOne) {
+  const RunResult r = RunScenario(LoadShippedScenario("walking/flat-genghis2-fast-step-descent"));
+  ExpectRuleOneAndSupportKept(r, 0.015);
+  RecordProperty("mean_speed_cm_s", std::to_string(r.metrics.mean_speed * 100));
+  EXPECT_GT(r.metrics.mean_speed, 0.031);
+}
+
 // Each leg's mean step along x in the body frame, from its foot's commanded position at lift-off
 // to where it was set down, over the steps begun after 8 s (the gait settled).
 std::vector<double> MeanStepLengths(const Scenario& scenario) {

@@ -17,6 +17,12 @@
 
 namespace terrapod {
 
+// How fast a leg is lowered now (m/s): at descent_speed; a stepping one on a robot that pauses
+// for every load reading (`paused`) at paused_step_descent_speed, and faster while its foot
+// (`p_BF`) is well above the foothold its step left (TerrainConfig), never below that margin.
+double DescentSpeed(const TerrainConfig& config, bool paused, const LegTerrainState& state,
+                    const Vec3& p_BF, double dt) noexcept;
+
 // One tick for one leg, descending at `speed` (m/s). Returns true if the leg is at its lowest
 // position and still without support (the cue for the foothold search).
 bool AccommodateLeg(const LegModel& leg, const JointAngleLevers& levers, double speed, double dt,

@@ -29,6 +29,16 @@ struct TerrainConfig {
   // their loads every tick keep descent_speed: for hexapod3 a faster step descent was no
   // faster, and slower on 4 cm rough ground.
   double paused_step_descent_speed = 0.065;
+  // Such a step may come down paused_step_descent_high_factor times faster while its foot is
+  // more than paused_step_descent_high_margin (m) above the foothold the step left (body
+  // frame): each pause costs the same whatever the move before it (about 60 ms on Genghis II),
+  // and on ground as even as the last foothold's nothing is met up there; ground met higher up
+  // is met by a longer move, then read as on the way down. Off (1) by default: at 2 (3 mm
+  // moves) genghis2 walks smooth ground 3.4 cm/s instead of 2.9, but turning on the spot a
+  // supporting leg left unloaded by the earlier landings is lowered and tips a neighbour's
+  // foot off the ground (docs/walking-experiments.md, "Twenty-first session").
+  double paused_step_descent_high_factor = 1.0;
+  double paused_step_descent_high_margin = 0.005;
   // Foothold search: exploratory positions around where the foot hung, each `search_step`
   // farther (m), up to `search_positions` of them; the foot is lifted by `search_lift` (m) to
   // move between them, at `search_speed` (m/s).

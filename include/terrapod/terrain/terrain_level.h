@@ -38,7 +38,7 @@ class TerrainLevel {
   std::array<JointAngleLevers, kMaxLegs> levers_{};
   double support_threshold_ = 0.0;  // N
   // the robot pauses for every load reading (loads valid only while still, no foot switches),
-  // so its steps descend at paused_step_descent_speed
+  // so its steps descend at paused_step_descent_speed (DescentSpeed)
   bool paused_descent_ = false;
 };
 

@@ -75,8 +75,9 @@ Inertial ReadInertial(const YamlReader& part) {
 // the controller's defaults for this robot, within the ranges a scenario's keys accept, but a
 // stroke not 0 (a robot that would never walk)
 WalkingDefaults ReadWalking(const YamlReader& walking) {
-  walking.ExpectKeys(
-      {"stroke", "max_foot_speed", "step_speed", "step_height", "paused_step_descent_speed"});
+  walking.ExpectKeys({"stroke", "max_foot_speed", "step_speed", "step_height",
+                      "paused_step_descent_speed", "paused_step_descent_high_factor",
+                      "yaw_per_step_group", "hold_waiting_legs"});
   Range stroke = kStroke;
   stroke.open_lo = true;
   const auto optional = [&walking](const char* key, const Range& range, const char* unit) {
@@ -89,6 +90,10 @@ WalkingDefaults ReadWalking(const YamlReader& walking) {
   defaults.step_speed = optional("step_speed", kLegSpeed, "m/s");
   defaults.step_height = optional("step_height", kStepLift, "m");
   defaults.paused_step_descent_speed = optional("paused_step_descent_speed", kLegSpeed, "m/s");
+  defaults.paused_step_descent_high_factor =
+      optional("paused_step_descent_high_factor", kDescentFactor, "");
+  defaults.yaw_per_step_group = walking.OptionalBool("yaw_per_step_group");
+  defaults.hold_waiting_legs = walking.OptionalBool("hold_waiting_legs");
   return defaults;
 }
 

@@ -60,8 +60,7 @@ constexpr Range kSearchStep{.lo = 0, .hi = 0.2, .open_lo = true};
 constexpr Range kExtremeDescent{.lo = 0, .hi = 0.2};
 constexpr Range kCollisionLag{.lo = 0.002, .hi = 0.05};
 constexpr Range kSkipPatience{.lo = 0.1, .hi = 600};
-constexpr Range kDescentFactor{.lo = 1, .hi = 10};  // 1: no faster descent high above
-constexpr Range kTrialDepth{.lo = 0.01, .hi = 1};   // 1 m: no foothold is ever on trial
+constexpr Range kTrialDepth{.lo = 0.01, .hi = 1};  // 1 m: no foothold is ever on trial
 constexpr Range kCliffDrop{.lo = 0.01, .hi = 2};
 constexpr Range kBackOffTurn{.lo = 0, .hi = 3.15};
 constexpr int kMaxSearchPositions = 64;
@@ -357,6 +356,14 @@ void ApplyWalkingDefaults(const WalkingDefaults& walking, Scenario& scenario) {
   if (walking.paused_step_descent_speed) {
     scenario.terrain_level.paused_step_descent_speed = *walking.paused_step_descent_speed;
   }
+  if (walking.paused_step_descent_high_factor) {
+    scenario.terrain_level.paused_step_descent_high_factor =
+        *walking.paused_step_descent_high_factor;
+  }
+  if (walking.yaw_per_step_group) {
+    scenario.posture_level.yaw_per_step_group = *walking.yaw_per_step_group;
+  }
+  if (walking.hold_waiting_legs) scenario.movement.hold_waiting_legs = *walking.hold_waiting_legs;
 }
 
 // which terrain mechanisms run, the slope mode, and the numbers most worth varying
@@ -549,11 +556,12 @@ StepOrder ReadStepOrder(const YamlReader& list, const RobotModel& robot) {
 
 MovementConfig ReadMovement(const YamlReader& map, const RobotModel& robot, MovementConfig config) {
   map.ExpectKeys({"start_both_tokens", "start_token_holders", "step_order", "stroke", "step_height",
-                  "step_speed", "latch_support"});
+                  "step_speed", "latch_support", "hold_waiting_legs"});
   config.stroke = Checked(map, "stroke", kStroke, "m", config.stroke);
   config.step_height = Checked(map, "step_height", kStepLift, "m", config.step_height);
   config.step_speed = Checked(map, "step_speed", kLegSpeed, "m/s", config.step_speed);
   config.latch_support = map.BoolOr("latch_support", config.latch_support);
+  config.hold_waiting_legs = map.BoolOr("hold_waiting_legs", config.hold_waiting_legs);
   const YamlReader both = map["start_both_tokens"];
   const YamlReader holders = map["start_token_holders"];
   const YamlReader order = map["step_order"];

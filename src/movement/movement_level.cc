@@ -104,6 +104,7 @@ double MovementLevel::StrokeOf(int leg, const DriveCommand& command) const noexc
 void MovementLevel::Step(const DriveCommand& command, const Posture& feet, MovementState& state,
                          TerrainState& terrain) const noexcept {
   const int n = robot_.leg_count;
+  for (int i = 0; i < n; ++i) terrain.legs[i].awaits_step = false;
   // an imposition that cannot be met (a state not made by InitialState) is dropped
   if (state.imposed_next && (*state.imposed_next < 0 || *state.imposed_next >= n)) {
     state.imposed_next.reset();
@@ -231,8 +232,18 @@ void MovementLevel::Step(const DriveCommand& command, const Posture& feet, Movem
     }
     return;
   }
+  // Rule 2 lets a leg that holds both tokens step once its neighbours are down. Until then it
+  // is not lowered (awaits_step), and when they are, it steps though it may no longer read
+  // loaded: it is on the ground, and its neighbours' lifts have only taken its load off it.
+  for (int i = 0; i < n && config_.hold_waiting_legs && !one_at_a_time; ++i) {
+    LegTerrainState& leg = terrain.legs[i];
+    leg.awaits_step =
+        leg.mode == LegTerrainMode::kSupport && !leg.stepping && state.ring.HoldsBothTokens(i);
+  }
   for (int i = 0; i < n; ++i) {
-    if (!on_ground[i] || !state.ring.MayStep(i, on_ground)) continue;
+    if (!(on_ground[i] || terrain.legs[i].awaits_step) || !state.ring.MayStep(i, on_ground)) {
+      continue;
+    }
     if (!StartStep(i, command, feet, state, terrain)) continue;
     on_ground[i] = false;
     if (one_at_a_time) break;

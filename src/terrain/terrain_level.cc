@@ -63,7 +63,8 @@ Vec6 TerrainLevel::Step(const SensorFrame& frame, double dt, PostureCommand& com
     Vec3& p = command.feet.p_BF[i];
     if (s.support == Support::kLoaded) s.searching = false;  // ground found, wherever it was
     // Rule 1: a supporting leg is not lowered while a neighbour is stepping (unless its
-    // foothold is on trial: the neighbours' steps are the trial)
+    // foothold is on trial: the neighbours' steps are the trial), nor while it waits for its
+    // neighbours' landings to step itself (awaits_step)
     bool neighbour_stepping = false;
     for (int j : robot.Neighbours(i)) neighbour_stepping |= state.legs[j].stepping;
     UpdateFootholdTrial(s, neighbour_stepping);
@@ -85,7 +86,10 @@ Vec6 TerrainLevel::Step(const SensorFrame& frame, double dt, PostureCommand& com
         break;
       default:
         if (!config_.ground_accommodation) break;
-        if (s.mode == LegTerrainMode::kSupport && neighbour_stepping && !s.on_trial) break;
+        if (s.mode == LegTerrainMode::kSupport && (neighbour_stepping || s.awaits_step) &&
+            !s.on_trial) {
+          break;
+        }
         const double speed = DescentSpeed(config_, paused_descent_, s, p, dt);
         if (AccommodateLeg(leg, levers_[i], speed, dt, s, q, p) && config_.foothold_search) {
           if (s.on_trial) {

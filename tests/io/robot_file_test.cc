@@ -228,13 +228,18 @@ TEST(RobotFile, ReadsTheWalkingDefaultsAndLeavesUnsetOnesUnset) {
   const RobotModel all = ParseRobotYaml(kCrawler +
                                             "walking: {stroke: 0.08, max_foot_speed: 0.2, "
                                             "step_speed: 0.3, step_height: 0.02, "
-                                            "paused_step_descent_speed: 0.1}\n",
+                                            "paused_step_descent_speed: 0.1, "
+                                            "paused_step_descent_high_factor: 2, "
+                                            "yaw_per_step_group: true, hold_waiting_legs: true}\n",
                                         "test.yaml");
   EXPECT_EQ(all.walking.stroke, 0.08);
   EXPECT_EQ(all.walking.max_foot_speed, 0.2);
   EXPECT_EQ(all.walking.step_speed, 0.3);
   EXPECT_EQ(all.walking.step_height, 0.02);
   EXPECT_EQ(all.walking.paused_step_descent_speed, 0.1);
+  EXPECT_EQ(all.walking.paused_step_descent_high_factor, 2.0);
+  EXPECT_EQ(all.walking.yaw_per_step_group, true);
+  EXPECT_EQ(all.walking.hold_waiting_legs, true);
   const RobotModel one = ParseRobotYaml(kCrawler + "walking: {stroke: 0.07}\n", "test.yaml");
   EXPECT_EQ(one.walking.stroke, 0.07);
   EXPECT_FALSE(one.walking.max_foot_speed.has_value());
@@ -244,6 +249,9 @@ TEST(RobotFile, ReadsTheWalkingDefaultsAndLeavesUnsetOnesUnset) {
   EXPECT_FALSE(none.walking.step_speed.has_value());
   EXPECT_FALSE(none.walking.step_height.has_value());
   EXPECT_FALSE(none.walking.paused_step_descent_speed.has_value());
+  EXPECT_FALSE(none.walking.paused_step_descent_high_factor.has_value());
+  EXPECT_FALSE(none.walking.yaw_per_step_group.has_value());
+  EXPECT_FALSE(none.walking.hold_waiting_legs.has_value());
 }
 
 TEST(RobotFileRejects, WalkingDefaultsOutOfRangeOrUnknown) {
@@ -258,6 +266,12 @@ TEST(RobotFileRejects, WalkingDefaultsOutOfRangeOrUnknown) {
   EXPECT_TRUE(RejectsField(kCrawler + "walking: {step_height: 0.5}\n", "walking.step_height"));
   EXPECT_TRUE(RejectsField(kCrawler + "walking: {paused_step_descent_speed: 2.5}\n",
                            "walking.paused_step_descent_speed"));
+  EXPECT_TRUE(RejectsField(kCrawler + "walking: {paused_step_descent_high_factor: 0.5}\n",
+                           "walking.paused_step_descent_high_factor"));
+  EXPECT_TRUE(
+      RejectsField(kCrawler + "walking: {yaw_per_step_group: 1}\n", "walking.yaw_per_step_group"));
+  EXPECT_TRUE(RejectsField(kCrawler + "walking: {hold_waiting_legs: maybe}\n",
+                           "walking.hold_waiting_legs"));
   EXPECT_TRUE(RejectsField(kCrawler + "walking: {period: 1}\n", "walking.period"));
 }
 

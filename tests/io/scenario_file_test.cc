@@ -275,7 +275,7 @@ TEST(ScenarioFile, TheTerrainLevelAndMovementNumbersAreRead) {
                            "paused_step_descent_high_factor: 1.5, trial_depth: 0.08, "
                            "deep_foothold_readings: 5, skip_patience: 5}\n"
                            "movement: {stroke: 0.08, step_height: 0.04, step_speed: 0.5, "
-                           "latch_support: false}\n");
+                           "latch_support: false, hold_waiting_legs: true}\n");
   EXPECT_EQ(s.terrain_level.support_fraction, 0.4);
   EXPECT_EQ(s.terrain_level.descent_speed, 0.1);
   EXPECT_EQ(s.terrain_level.search_step, 0.03);
@@ -292,6 +292,7 @@ TEST(ScenarioFile, TheTerrainLevelAndMovementNumbersAreRead) {
   EXPECT_EQ(s.movement.step_height, 0.04);
   EXPECT_EQ(s.movement.step_speed, 0.5);
   EXPECT_FALSE(s.movement.latch_support);
+  EXPECT_TRUE(s.movement.hold_waiting_legs);
   EXPECT_EQ(s.movement.step_order.length, 0);
   EXPECT_FALSE(s.movement.start_token_holders.has_value());
   const Scenario plain = Parse(kMinimal);
@@ -299,6 +300,7 @@ TEST(ScenarioFile, TheTerrainLevelAndMovementNumbersAreRead) {
   // genghis2's feet reach 4.8 cm ahead and behind: its default stroke is kept within that
   EXPECT_NEAR(plain.movement.stroke, kStrokeReachFraction * 0.0482, 0.002);
   EXPECT_TRUE(plain.movement.latch_support);
+  EXPECT_FALSE(plain.movement.hold_waiting_legs);
 }
 
 // A robot file's walking defaults (octopod3 and genghis2 have them) are a walking scenario's

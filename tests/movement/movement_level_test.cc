@@ -242,6 +242,32 @@ TEST(MovementLevel, ASupportingLegLastReadAsLoadedLetsItsNeighboursStepOnlyWithT
   }
 }
 
+// With hold_waiting_legs, a leg that holds both tokens and waits only for a neighbour's landing
+// is marked so (ground accommodation then leaves it be), and steps once the neighbour is down,
+// though its own foot no longer reads loaded: its neighbours' lifts took the load off it.
+TEST(MovementLevel, ALegWaitingOnlyForANeighboursLandingStepsThoughItReadsUnloaded) {
+  const RobotModel robot = testing::ShippedRobot("hexapod3");  // ring 1-3-5-6-4-2
+  MovementConfig config;
+  config.hold_waiting_legs = true;
+  AbstractWalk walk(robot, config, {10, 10, 10, 10, 10, 10});
+  walk.terrain.legs[2].mode = LegTerrainMode::kShift;  // leg 3, a neighbour of 1, still up
+  walk.terrain.legs[2].stepping = true;
+  walk.air[2] = 5;
+  walk.Tick();  // the tripod start: leg 4 steps, legs 1 and 5 wait for leg 3
+  ASSERT_EQ(walk.starts, (std::vector<int>{3}));
+  EXPECT_TRUE(walk.terrain.legs[0].awaits_step);
+  EXPECT_TRUE(walk.terrain.legs[4].awaits_step);
+  EXPECT_FALSE(walk.terrain.legs[1].awaits_step);  // leg 2 does not hold both tokens
+  walk.terrain.legs[0].support = Support::kUnloaded;
+  walk.Run(3);
+  EXPECT_EQ(walk.starts.size(), 1u);  // leg 3 still up
+  walk.Tick();                        // leg 3 lands
+  EXPECT_EQ(walk.starts, (std::vector<int>{3, 0, 4}));
+  walk.Tick();
+  EXPECT_FALSE(walk.terrain.legs[0].awaits_step);  // it is stepping
+  EXPECT_EQ(walk.neighbours_up_together, 0);
+}
+
 // Each token is held by the one of its two legs that stepped less recently: what Rule 2 reads.
 // Imposed steps keep it so, whoever held the tokens, and Rule 2 resumes from there.
 TEST(MovementLevel, AfterImposedStepsTheTokensStillSayWhichNeighbourSteppedLast) {

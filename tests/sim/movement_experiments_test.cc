@@ -147,6 +147,20 @@ TEST(TurnsOnTheSpotGenghis2, NearlyAsFastAsThePapersRobot) {
   EXPECT_GE((r.metrics.mean_yaw_rate * 57.2958), 7.5);
 }
 
+// With its steps coming down twice as fast while well above the foothold they left, and a leg
+// waiting only for its neighbours' landings held on the ground meanwhile: faster, and still no
+// foot beside a stepping one off the ground (9.84 to 10.11 deg/s from 4 starts when written;
+// without the hold, ground-truth Rule 1 ticks from 2 of 4 starts).
+TEST(TurnsOnTheSpotGenghis2, WithAFastStepDescentAndHeldWaitingLegsFasterAndKeepingRuleOne) {
+  const RunResult r =
+      RunScenario(LoadShippedScenario("walking/turn-on-spot-genghis2-fast-step-descent"));
+  RecordProperty("yaw_rate_deg_s", std::to_string((r.metrics.mean_yaw_rate * 57.2958)));
+  EXPECT_FALSE(r.metrics.fell);
+  EXPECT_GE((r.metrics.mean_yaw_rate * 57.2958), 9.0);
+  EXPECT_LT(r.metrics.displacement.norm(), 0.05);
+  EXPECT_EQ(r.metrics.rule1_violations, 0);
+}
+
 // A shipped driving scenario with its first terrain feature (the wall, the cliff's edge) moved
 // to x; the farthest the body got is recorded.
 DrivingRun RunDrivingWithFeatureAt(const std::string& name, double x) {

@@ -106,6 +106,12 @@ struct WalkingDefaults {
   std::optional<double> step_height;     // m, how high a stepping foot is lifted
   // m/s, a step's descent between load readings, on a robot that pauses for each
   std::optional<double> paused_step_descent_speed;
+  // how many times faster it comes down while well above the foothold it left
+  std::optional<double> paused_step_descent_high_factor;
+  // the yaw balance read per step group (BalanceConfig::yaw_per_step_group)
+  std::optional<bool> yaw_per_step_group;
+  // a leg waiting only for its neighbours' landings held on the ground (MovementConfig)
+  std::optional<bool> hold_waiting_legs;
 };
 
 struct RobotModel {

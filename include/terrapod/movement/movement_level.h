@@ -62,6 +62,13 @@ struct MovementConfig {
   // its neighbours may step. false: the paper's robot, whose neighbours wait for a fresh reading
   // (its Figure 5, mark C).
   bool latch_support = true;
+  // A leg that holds both tokens and waits only for its neighbours' landings is held on the
+  // ground meanwhile, not lowered by ground accommodation (LegTerrainState::awaits_step), and
+  // steps once they are down even if it no longer reads loaded. false (the default): the
+  // paper's ground accommodation, which lowers it (with genghis2's faster step descent that
+  // rocked the body off a foot beside a stepping leg, turning on the spot; on by default,
+  // hexapod3 came closer to walls than its test allows).
+  bool hold_waiting_legs = false;
   // Quadrupeds: how far inside the triangle of the other three feet the body must be before a
   // leg lifts (m).
   double quadruped_margin = 0.015;

@@ -35,8 +35,9 @@ struct TerrainConfig {
   // and on ground as even as the last foothold's nothing is met up there; ground met higher up
   // is met by a longer move, then read as on the way down. Off (1) by default: at 2 (3 mm
   // moves) genghis2 walks smooth ground 3.4 cm/s instead of 2.9, but turning on the spot a
-  // supporting leg left unloaded by the earlier landings is lowered and tips a neighbour's
-  // foot off the ground (docs/walking-experiments.md, "Twenty-first session").
+  // leg waiting to step, left unloaded by its partners' lifts, is lowered and tips a
+  // neighbour's foot off the ground unless MovementConfig::hold_waiting_legs holds it
+  // (docs/walking-experiments.md, "Twenty-first session").
   double paused_step_descent_high_factor = 1.0;
   double paused_step_descent_high_margin = 0.005;
   // Foothold search: exploratory positions around where the foot hung, each `search_step`

@@ -59,6 +59,10 @@ struct LegTerrainState {
   // the foothold failed its trial: the leg, down on it, is owed a lift back onto step_origin,
   // which waits until no neighbour is in the air for a step (Rule 1)
   bool awaits_lift_back = false;
+  // set by the movement level each tick: the leg, down, holds both its tokens and waits only for
+  // Rule 1 (its neighbours' landings) to step. Ground accommodation leaves it be meanwhile: a
+  // foot about to lift that is pressed down only rocks the body off its neighbours' feet.
+  bool awaits_step = false;
 };
 
 // A leg in the air for a step, from its lift-off to the landing (Rule 1 forbids two neighbours

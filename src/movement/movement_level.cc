@@ -232,9 +232,10 @@ void MovementLevel::Step(const DriveCommand& command, const Posture& feet, Movem
     }
     return;
   }
-  // Rule 2 lets a leg that holds both tokens step once its neighbours are down. Until then it
-  // is not lowered (awaits_step), and when they are, it steps though it may no longer read
-  // loaded: it is on the ground, and its neighbours' lifts have only taken its load off it.
+  // With hold_waiting_legs: Rule 2 lets a leg that holds both tokens step once its neighbours
+  // are down. Until then it is not lowered (awaits_step), and when they are, it steps though it
+  // may no longer read loaded: it is on the ground, and its neighbours' lifts have only taken
+  // its load off it.
   for (int i = 0; i < n && config_.hold_waiting_legs && !one_at_a_time; ++i) {
     LegTerrainState& leg = terrain.legs[i];
     leg.awaits_step =

@@ -63,12 +63,16 @@ legs:
 neighbour_ring: [1, 3, 5, 6, 4, 2]
 
 # How the controller walks it (docs/robot-format.md, walking): its steps come down 1.5 mm per
-# move between load readings (the controller's default, 0.65 mm) and are lifted and carried at
-# 0.15 m/s (0.25), and the balances may move a foot at 0.12 m/s (0.05) to keep up with them.
+# move between load readings (the controller's default, 0.65 mm), 3 mm while well above the
+# foothold they left, and are lifted and carried at 0.15 m/s (0.25); the balances may move a
+# foot at 0.12 m/s (0.05) to keep up with them, the yaw balance reads each tripod's own
+# rotation (the paper's sums read a tripod's steps as a yaw: its lone leg stepped twice as far),
+# and a leg waiting only for its neighbours' landings is held on the ground meanwhile.
 # The stroke is the controller's default kept within its feet's reach (docs/robot-format.md,
 # size): 3.8 cm, as its yaw joints allow 4.8 cm either way.
-# scenarios/walking: smooth ground 2.92 cm/s (the paper: about 5), turning on the spot 8.0 deg/s
-# (the paper: about 8), no Rule 1 tick in either. On its 47 course set-ups from 3 starts each,
-# 89 of 141 goals and 5 falls, 4 of them on 6 cm rough ground (docs/walking-experiments.md,
-# "Twelfth session", "Fifteenth session" and "Eighteenth session").
-walking: {max_foot_speed: 0.12, step_speed: 0.15, paused_step_descent_speed: 0.15}
+# scenarios/walking: smooth ground 3.1 cm/s (the paper: about 5), turning on the spot 9.2 deg/s
+# (the paper: about 8), no Rule 1 tick in either, the inversions of direction clean from 17 of 20
+# starts (11 with the paper's sums and descent) (docs/walking-experiments.md, "Twelfth session",
+# "Fifteenth session", "Twentieth session" and "Twenty-first session").
+walking: {max_foot_speed: 0.12, step_speed: 0.15, paused_step_descent_speed: 0.15,
+          paused_step_descent_high_factor: 2, yaw_per_step_group: true, hold_waiting_legs: true}

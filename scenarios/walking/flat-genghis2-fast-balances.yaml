@@ -6,14 +6,16 @@
 # the paper's prediction is for its own slow descent. For the same reason its movement level
 # waits, as the paper's did, while a supporting leg's load cannot be read (latch_support: false):
 # with terrapod's latch the load-sensing robot walks 1.72 cm/s here instead of 1.66. Its steps
-# are lifted and carried at the controller's 0.25 m/s, not genghis2's own walking default.
+# are lifted and carried at the controller's 0.25 m/s, not genghis2's own walking default, its
+# balances read the paper's sums, and a leg waiting to step is lowered by the paper's ground
+# accommodation (not genghis2's walking defaults: yaw per step group, held waiting legs).
 name: flat-genghis2-fast-balances
 robot: genghis2
 duration: 30
 levels: {posture: true, terrain: true, movement: true, drive: false}
-posture_level: {max_foot_speed: 0.15}
-terrain_level: {paused_step_descent_speed: 0.05}
-movement: {latch_support: false, step_speed: 0.25}
+posture_level: {max_foot_speed: 0.15, yaw_per_step_group: false}
+terrain_level: {paused_step_descent_speed: 0.05, paused_step_descent_high_factor: 1}
+movement: {latch_support: false, hold_waiting_legs: false, step_speed: 0.25}
 commands:
   - {t: 0, speed: 1, turn: 0}
 goal: none

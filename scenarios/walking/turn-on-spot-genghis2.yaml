@@ -10,7 +10,7 @@ goal: none
 # TurnsOnTheSpotGenghis2): the spot is a 5 cm square rather than a 5 cm circle
 expect:
   fell: false
-  mean_yaw_rate_deg_s: {at_least: 7.5}
+  mean_yaw_rate_deg_s: {at_least: 8.5}
   displacement.x: {above: -0.05, below: 0.05}
   displacement.y: {above: -0.05, below: 0.05}
   rule1_violations: {equals: 0}

@@ -136,29 +136,15 @@ TEST_P(TurnsOnTheSpot, LeftWithoutWandering) {
 INSTANTIATE_TEST_SUITE_P(Robots, TurnsOnTheSpot,
                          ::testing::Values("genghis2", "hexapod3", "octopod3"), ParamName());
 
-// The paper's own robot, load sensing only, with its robot file's walking defaults: near the
-// paper's 8 degrees per second (8.0 when written, 7.92 to 8.18 from 3 starts; 7.7 before its
-// steps came down where aimed, 5.7 with the controller's defaults), with no Rule 1 tick
-// (TurnsOnTheSpot).
-TEST(TurnsOnTheSpotGenghis2, NearlyAsFastAsThePapersRobot) {
+// The paper's own robot, load sensing only, with its robot file's walking defaults: faster than
+// the paper's 8 degrees per second (9.2 when written from 4 starts, with its steps' faster
+// descent and held waiting legs; 8.0 before, 7.7 before its steps came down where aimed, 5.7
+// with the controller's defaults), with no Rule 1 tick (TurnsOnTheSpot).
+TEST(TurnsOnTheSpotGenghis2, AsFastAsThePapersRobot) {
   const RunResult r = RunScenario(LoadShippedScenario("walking/turn-on-spot-genghis2"));
   RecordProperty("yaw_rate_deg_s", std::to_string((r.metrics.mean_yaw_rate * 57.2958)));
   EXPECT_FALSE(r.metrics.fell);
-  EXPECT_GE((r.metrics.mean_yaw_rate * 57.2958), 7.5);
-}
-
-// With its steps coming down twice as fast while well above the foothold they left, and a leg
-// waiting only for its neighbours' landings held on the ground meanwhile: faster, and still no
-// foot beside a stepping one off the ground (9.84 to 10.11 deg/s from 4 starts when written;
-// without the hold, ground-truth Rule 1 ticks from 2 of 4 starts).
-TEST(TurnsOnTheSpotGenghis2, WithAFastStepDescentAndHeldWaitingLegsFasterAndKeepingRuleOne) {
-  const RunResult r =
-      RunScenario(LoadShippedScenario("walking/turn-on-spot-genghis2-fast-step-descent"));
-  RecordProperty("yaw_rate_deg_s", std::to_string((r.metrics.mean_yaw_rate * 57.2958)));
-  EXPECT_FALSE(r.metrics.fell);
-  EXPECT_GE((r.metrics.mean_yaw_rate * 57.2958), 9.0);
-  EXPECT_LT(r.metrics.displacement.norm(), 0.05);
-  EXPECT_EQ(r.metrics.rule1_violations, 0);
+  EXPECT_GE((r.metrics.mean_yaw_rate * 57.2958), 8.5);
 }
 
 // A shipped driving scenario with its first terrain feature (the wall, the cliff's edge) moved

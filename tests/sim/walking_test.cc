@@ -82,27 +82,16 @@ TEST(WalksOnFlatGroundOctopod3, KeepsRuleOneByTheGroundTruthAndWalksFasterThanTh
 }
 
 // genghis2 with load sensing only, with its robot file's walking defaults: its steps come down
-// at 0.15 m/s between the pauses its load readings need, and the balances move the feet at up
-// to 0.12 m/s (2.92 cm/s when written, 2.91 to 2.92 from 3 starts; 2.74 before its steps came
-// down where aimed, 2.07 with the controller's defaults, 1.41 with the paper's descent; the
-// paper's robot 5).
+// at 0.15 m/s between the pauses its load readings need (0.3 while well above the foothold they
+// left), and the balances move the feet at up to 0.12 m/s (3.1 cm/s when written; 2.92 before
+// the twenty-first session, 2.74 before its steps came down where aimed, 2.07 with the
+// controller's defaults, 1.41 with the paper's descent; the paper's robot 5).
 TEST(WalksOnFlatGroundGenghis2,
-     KeepsRuleOneByTheGroundTruthAndWalksAtLeastTwoPointEightCentimetresASecond) {
+     KeepsRuleOneByTheGroundTruthAndWalksAtLeastTwoPointNineCentimetresASecond) {
   const RunResult r = RunScenario(LoadShippedScenario("walking/flat-genghis2"));
   ExpectRuleOneAndSupportKept(r, 0.015);
   RecordProperty("mean_speed_cm_s", std::to_string(r.metrics.mean_speed * 100));
-  EXPECT_GT(r.metrics.mean_speed, 0.028);
-}
-
-// The same with its steps coming down twice as fast while well above the foothold they left
-// (terrain_level.paused_step_descent_high_factor: 2): faster, and still no foot beside a
-// stepping one off the ground (3.29 to 3.49 cm/s from 4 starts when written, against 2.91 to
-// 2.92; least margin 3.9 cm).
-TEST(WalksOnFlatGroundGenghis2, WithAFastStepDescentKeepsRuleOneAndWalksAboveThreePointOne) {
-  const RunResult r = RunScenario(LoadShippedScenario("walking/flat-genghis2-fast-step-descent"));
-  ExpectRuleOneAndSupportKept(r, 0.015);
-  RecordProperty("mean_speed_cm_s", std::to_string(r.metrics.mean_speed * 100));
-  EXPECT_GT(r.metrics.mean_speed, 0.031);
+  EXPECT_GT(r.metrics.mean_speed, 0.029);
 }
 
 // Each leg's mean step along x in the body frame, from its foot's commanded position at lift-off
@@ -148,7 +137,9 @@ TEST(YawPerStepGroupGenghis2, EachTripodsLegsStepAlikeWhereThePapersSumsDoubleIt
     for (double step : steps) text += std::to_string(step * 100) + " ";
     return text + "cm";
   };
-  const std::vector<double> paper = MeanStepLengths(LoadShippedScenario("walking/flat-genghis2"));
+  Scenario papers_sums = LoadShippedScenario("walking/flat-genghis2");
+  papers_sums.posture_level.yaw_per_step_group = false;  // genghis2's walking default is true
+  const std::vector<double> paper = MeanStepLengths(papers_sums);
   const std::vector<double> per_group =
       MeanStepLengths(LoadShippedScenario("walking/flat-genghis2-yaw-per-step-group"));
   for (double step : per_group) EXPECT_GT(step, 0.02) << cm(per_group);

@@ -57,12 +57,13 @@ struct DriveConfig {
   double cliff_window = 60.0;         // s: ... within this long of each other
   double cliff_back_distance = 0.10;  // m walked back from a cliff before turning ...
   double cliff_back_time = 30.0;      // s: ... or this long, if the odometry says less
-  // rad turned after walking back, as the odometry counts it: 2.4 (137 degrees) leaves
-  // genghis2 95 to 110 degrees from where it faced (its feet slip as it turns, and the
-  // odometry counts what the balances did), the 3-joint robots 131 to 138. After 1.57 (90)
-  // genghis2 fell off the edge beside it within 200 s at all three placements tried, octopod3
-  // at one of three.
-  double cliff_turn = 2.4;
+  // rad turned after walking back, as the odometry counts it: 2.4 (137 degrees) left genghis2
+  // 95 to 110 degrees from where it faced (its feet slip as it turns, and the odometry counts
+  // what the balances did), the 3-joint robots 131 to 138; with genghis2's twenty-first
+  // session walking defaults (the yaw per step group, held waiting legs) its feet slip more,
+  // and 2.4 left it 84 degrees turned (89 after walking on), 2.7 ... After 1.57 (90) genghis2
+  // fell off the edge beside it within 200 s at all three placements tried, octopod3 at one.
+  double cliff_turn = 2.7;
   double cliff_turn_timeout = 40.0;  // s: give up a turn, at a cliff or off a wall (a leg
                                      // stuck, the odometry lost)
   // A drop seen ahead (unless drop_sensing is off): ground more than cliff_drop (m) below the

@@ -66,8 +66,8 @@ struct MovementConfig {
   // ground meanwhile, not lowered by ground accommodation (LegTerrainState::awaits_step), and
   // steps once they are down even if it no longer reads loaded. false (the default): the
   // paper's ground accommodation, which lowers it (with genghis2's faster step descent that
-  // rocked the body off a foot beside a stepping leg, turning on the spot; on by default,
-  // hexapod3 came closer to walls than its test allows).
+  // rocked the body off a foot beside a stepping leg, turning on the spot; on for every robot,
+  // hexapod3 came closer to walls than its test allows). genghis2's robot file sets it.
   bool hold_waiting_legs = false;
   // Quadrupeds: how far inside the triangle of the other three feet the body must be before a
   // leg lifts (m).

@@ -37,7 +37,7 @@ struct TerrainConfig {
   // moves) genghis2 walks smooth ground 3.4 cm/s instead of 2.9, but turning on the spot a
   // leg waiting to step, left unloaded by its partners' lifts, is lowered and tips a
   // neighbour's foot off the ground unless MovementConfig::hold_waiting_legs holds it
-  // (docs/walking-experiments.md, "Twenty-first session").
+  // (docs/walking-experiments.md, "Twenty-first session"). genghis2's robot file sets 2.
   double paused_step_descent_high_factor = 1.0;
   double paused_step_descent_high_margin = 0.005;
   // Foothold search: exploratory positions around where the foot hung, each `search_step`

@@ -89,11 +89,20 @@ void AddRobotCommand(CLI::App& app) {
         100 * w.step_height.value_or(movement.step_height), from(w.step_height),
         w.step_speed.value_or(movement.step_speed), from(w.step_speed));
     if (robot.sensors.PausesForLoadReadings()) {  // only such a robot has a paused descent
-      std::printf(", coming down at %.3f m/s between load readings%s",
-                  w.paused_step_descent_speed.value_or(terrain.paused_step_descent_speed),
-                  from(w.paused_step_descent_speed));
+      std::printf(
+          ", coming down at %.3f m/s between load readings%s, %.3g times that well above "
+          "the foothold left%s",
+          w.paused_step_descent_speed.value_or(terrain.paused_step_descent_speed),
+          from(w.paused_step_descent_speed),
+          w.paused_step_descent_high_factor.value_or(terrain.paused_step_descent_high_factor),
+          from(w.paused_step_descent_high_factor));
     }
-    std::printf("\n");
+    const auto flag = [](const std::optional<bool>& v, bool fallback) {
+      return std::string(v.value_or(fallback) ? "yes" : "no") + (v ? " (robot file)" : "");
+    };
+    std::printf("; yaw per step group %s, waiting legs held %s\n",
+                flag(w.yaw_per_step_group, posture.yaw_per_step_group).c_str(),
+                flag(w.hold_waiting_legs, movement.hold_waiting_legs).c_str());
   });
 }
 

@@ -61,8 +61,9 @@ struct DriveConfig {
   // 95 to 110 degrees from where it faced (its feet slip as it turns, and the odometry counts
   // what the balances did), the 3-joint robots 131 to 138; with genghis2's twenty-first
   // session walking defaults (the yaw per step group, held waiting legs) its feet slip more,
-  // and 2.4 left it 84 degrees turned (89 after walking on), 2.7 ... After 1.57 (90) genghis2
-  // fell off the edge beside it within 200 s at all three placements tried, octopod3 at one.
+  // and 2.4 left it 84 degrees turned (89 after walking on), 2.7 leaves it 97 to 107. After
+  // 1.57 (90) genghis2 fell off the edge beside it within 200 s at all three placements tried,
+  // octopod3 at one.
   double cliff_turn = 2.7;
   double cliff_turn_timeout = 40.0;  // s: give up a turn, at a cliff or off a wall (a leg
                                      // stuck, the odometry lost)

@@ -68,11 +68,14 @@ neighbour_ring: [1, 3, 5, 6, 4, 2]
 # foot at 0.12 m/s (0.05) to keep up with them, the yaw balance reads each tripod's own
 # rotation (the paper's sums read a tripod's steps as a yaw: its lone leg stepped twice as far),
 # and a leg waiting only for its neighbours' landings is held on the ground meanwhile.
-# The stroke is the controller's default kept within its feet's reach (docs/robot-format.md,
-# size): 3.8 cm, as its yaw joints allow 4.8 cm either way.
-# scenarios/walking: smooth ground 3.1 cm/s (the paper: about 5), turning on the spot 9.2 deg/s
-# (the paper: about 8), no Rule 1 tick in either, the inversions of direction clean from 17 of 20
-# starts (11 with the paper's sums and descent) (docs/walking-experiments.md, "Twelfth session",
-# "Fifteenth session", "Twentieth session" and "Twenty-first session").
-walking: {max_foot_speed: 0.12, step_speed: 0.15, paused_step_descent_speed: 0.15,
-          paused_step_descent_high_factor: 2, yaw_per_step_group: true, hold_waiting_legs: true}
+# The stroke is 5.5 cm: its yaw joints let a foot reach 4.8 cm either way, and with every leg
+# stepping alike a stroke stays within 2.75 cm of the reference (the controller's default keeps
+# it to 3.8 cm, room for a lone leg stepping double). It turns with 3.85 cm, the stroke its
+# feet follow round the body (turning on the spot with 5.5 cm lost Rule 1 from 2 of 3 starts).
+# scenarios/walking: smooth ground 4.1 cm/s (the paper: about 5), turning on the spot 9.2 deg/s
+# (the paper: about 8), no Rule 1 tick in either (docs/walking-experiments.md, "Twelfth
+# session", "Fifteenth session", "Twentieth session", "Twenty-first session" and "Twenty-second
+# session").
+walking: {stroke: 0.055, turn_stroke: 0.0385, max_foot_speed: 0.12, step_speed: 0.15,
+          paused_step_descent_speed: 0.15, paused_step_descent_high_factor: 2,
+          yaw_per_step_group: true, hold_waiting_legs: true}

@@ -2,8 +2,6 @@
 
 #include <algorithm>
 
-#include "terrapod/model/reach.h"
-
 namespace terrapod {
 
 double StandingHeight(const RobotModel& robot) noexcept {
@@ -36,6 +34,7 @@ void ScaleLengthsAndSpeeds(double scale, BalanceConfig& posture, TerrainConfig& 
   // descent is then reached sooner, a larger one's later
 
   movement.stroke *= scale;
+  if (movement.turn_stroke) *movement.turn_stroke *= scale;
   movement.step_height *= scale;
   movement.step_speed *= scale;
   movement.quadruped_margin *= scale;

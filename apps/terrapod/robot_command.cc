@@ -82,9 +82,10 @@ void AddRobotCommand(CLI::App& app) {
     const WalkingDefaults& w = robot.walking;
     const auto from = [](const std::optional<double>& v) { return v ? " (robot file)" : ""; };
     std::printf(
-        "walking: stroke %.1f cm%s, balances' foot speed up to %.3g m/s%s, steps lifted %.1f cm%s "
-        "at %.3g m/s%s",
+        "walking: stroke %.1f cm%s, turning by %.1f cm%s, balances' foot speed up to %.3g m/s%s, "
+        "steps lifted %.1f cm%s at %.3g m/s%s",
         100 * w.stroke.value_or(movement.stroke), from(w.stroke),
+        100 * w.turn_stroke.value_or(w.stroke.value_or(movement.stroke)), from(w.turn_stroke),
         w.max_foot_speed.value_or(posture.max_foot_speed), from(w.max_foot_speed),
         100 * w.step_height.value_or(movement.step_height), from(w.step_height),
         w.step_speed.value_or(movement.step_speed), from(w.step_speed));

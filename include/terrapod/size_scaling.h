@@ -15,6 +15,7 @@
 #pragma once
 
 #include "terrapod/drive/drive_level.h"
+#include "terrapod/model/reach.h"
 #include "terrapod/model/robot_model.h"
 #include "terrapod/movement/movement_level.h"
 #include "terrapod/posture/balances.h"
@@ -42,7 +43,6 @@ void ScaleLengthsAndSpeeds(double scale, BalanceConfig& posture, TerrainConfig& 
 // the reference, so a longer stroke runs it into its joint limits (genghis2, whose 2-joint feet
 // reach 4.8 cm: its 6 cm default stroke becomes 3.8 cm). Like the scaling, it applies before a
 // robot file's walking section and a scenario's keys, which may set any stroke.
-inline constexpr double kStrokeReachFraction = 0.8;  // a margin for the body's sway as it walks
 void FitStrokeToReach(const RobotModel& robot, MovementConfig& movement);
 
 // Both, for `robot`: its defaults scaled by SizeScale, and the stroke kept within its reach.

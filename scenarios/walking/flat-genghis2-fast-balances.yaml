@@ -8,14 +8,16 @@
 # with terrapod's latch the load-sensing robot walks 1.72 cm/s here instead of 1.66. Its steps
 # are lifted and carried at the controller's 0.25 m/s, not genghis2's own walking default, its
 # balances read the paper's sums, and a leg waiting to step is lowered by the paper's ground
-# accommodation (not genghis2's walking defaults: yaw per step group, held waiting legs).
+# accommodation, and its stroke is the 3.86 cm genghis2-contacts walks with (the controller's
+# default kept within its reach), not genghis2's walking defaults (yaw per step group, held
+# waiting legs, a 5.5 cm stroke).
 name: flat-genghis2-fast-balances
 robot: genghis2
 duration: 30
 levels: {posture: true, terrain: true, movement: true, drive: false}
 posture_level: {max_foot_speed: 0.15, yaw_per_step_group: false}
 terrain_level: {paused_step_descent_speed: 0.05, paused_step_descent_high_factor: 1}
-movement: {latch_support: false, hold_waiting_legs: false, step_speed: 0.25}
+movement: {latch_support: false, hold_waiting_legs: false, step_speed: 0.25, stroke: 0.0386}
 commands:
   - {t: 0, speed: 1, turn: 0}
 goal: none

@@ -75,7 +75,7 @@ Inertial ReadInertial(const YamlReader& part) {
 // the controller's defaults for this robot, within the ranges a scenario's keys accept, but a
 // stroke not 0 (a robot that would never walk)
 WalkingDefaults ReadWalking(const YamlReader& walking) {
-  walking.ExpectKeys({"stroke", "max_foot_speed", "step_speed", "step_height",
+  walking.ExpectKeys({"stroke", "turn_stroke", "max_foot_speed", "step_speed", "step_height",
                       "paused_step_descent_speed", "paused_step_descent_high_factor",
                       "yaw_per_step_group", "hold_waiting_legs"});
   Range stroke = kStroke;
@@ -86,6 +86,7 @@ WalkingDefaults ReadWalking(const YamlReader& walking) {
   };
   WalkingDefaults defaults;
   defaults.stroke = optional("stroke", stroke, "m");
+  defaults.turn_stroke = optional("turn_stroke", stroke, "m");
   defaults.max_foot_speed = optional("max_foot_speed", kMaxFootSpeed, "m/s");
   defaults.step_speed = optional("step_speed", kLegSpeed, "m/s");
   defaults.step_height = optional("step_height", kStepLift, "m");

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "terrapod/model/reach.h"
 #include "terrapod/terrain/leg_collision_avoidance.h"
 
 namespace terrapod {
@@ -34,7 +35,9 @@ double MarginInTriangle(const Vec3& a, const Vec3& b, const Vec3& c, const Vec2&
 }  // namespace
 
 MovementLevel::MovementLevel(const RobotModel& robot, const MovementConfig& config)
-    : robot_(robot), config_(config) {
+    : robot_(robot),
+      config_(config),
+      comfortable_reach_(kStrokeReachFraction * StrokeReach(robot)) {
   const int n = robot_.leg_count;
   if (config_.start_token_holders) {
     for (int k = 0; k < n; ++k) {
@@ -98,7 +101,10 @@ double MovementLevel::StrokeOf(int leg, const DriveCommand& command) const noexc
   const double turn = std::isfinite(command.turn) ? std::clamp(command.turn, -1.0, 1.0) : 0.0;
   const bool left = robot_.legs[leg].p_BM.y() > 0;
   // turn > 0 turns left: the left side strokes less, the right more (eq. 9)
-  return config_.stroke * std::clamp(left ? speed - turn : speed + turn, -1.0, 1.0);
+  const double turn_stroke = config_.turn_stroke.value_or(config_.stroke);
+  const double longest = std::max(config_.stroke, turn_stroke);
+  return std::clamp(config_.stroke * speed + (left ? -turn_stroke : turn_stroke) * turn, -longest,
+                    longest);
 }
 
 void MovementLevel::Step(const DriveCommand& command, const Posture& feet, MovementState& state,
@@ -141,7 +147,16 @@ void MovementLevel::Step(const DriveCommand& command, const Posture& feet, Movem
     if (AwaitsNeighbours(i, terrain)) continue;
     leg.searching = false;
     leg.awaits_lift_back = false;
-    const Vec3& r = leg.step_origin;
+    Vec3 r = leg.step_origin;
+    const double behind = std::abs(r.x() - robot_.legs[i].p_BF_reference.x());
+    if (leg.mode != LegTerrainMode::kFailed && config_.undo_within_stroke &&
+        behind > comfortable_reach_) {
+      // The foothold left is fixed on the ground, and the body has gone on over it since the
+      // lift: with a long stroke it can lie beyond the leg's reach (a 2-joint leg then came
+      // down at its joint limit). Then no farther than a step the new way would go.
+      const double front = StrokeFront(i, command, terrain);
+      r.x() = direction < 0 ? std::max(r.x(), front) : std::min(r.x(), front);
+    }
     const Vec3& p = feet.p_BF[i];
     // lifted clear of the ground it goes back onto: from the bottom of a search beyond an
     // edge, a lift from where the foot hangs would carry it into the edge's face
@@ -264,8 +279,8 @@ bool MovementLevel::AwaitsNeighbours(int leg, const TerrainState& terrain) const
   return false;
 }
 
-bool MovementLevel::StartStep(int leg, const DriveCommand& command, const Posture& feet,
-                              MovementState& state, TerrainState& terrain) const noexcept {
+double MovementLevel::StrokeFront(int leg, const DriveCommand& command,
+                                  const TerrainState& terrain) const noexcept {
   const double stroke = StrokeOf(leg, command);
   // The terrain level's biases move the body by b over its feet, so they stand at
   // reference - b. Walking forward with the body held back (b < 0: going down a step or a
@@ -275,11 +290,17 @@ bool MovementLevel::StartStep(int leg, const DriveCommand& command, const Postur
   // (climbing) the stroke stays: moved back, the front legs would no longer reach over a riser.
   // Walking backwards it stays too (backing off a wall, the robot turned away less with it).
   const double held_ahead = stroke > 0 ? std::max(0.0, -terrain.Bias()[kX]) : 0.0;
-  const Vec3 r = robot_.legs[leg].p_BF_reference + Vec3(held_ahead, 0.0, 0.0);
+  return robot_.legs[leg].p_BF_reference.x() + held_ahead + stroke / 2;
+}
+
+bool MovementLevel::StartStep(int leg, const DriveCommand& command, const Posture& feet,
+                              MovementState& state, TerrainState& terrain) const noexcept {
+  const double stroke = StrokeOf(leg, command);
+  const Vec3& r = robot_.legs[leg].p_BF_reference;
   const Vec3& p = feet.p_BF[leg];
   // to the front of the stroke (the back when walking backwards), and back to the reference
   // distance from the body
-  const Vec3 delta(r.x() + stroke / 2 - p.x(),
+  const Vec3 delta(StrokeFront(leg, command, terrain) - p.x(),
                    robot_.legs[leg].joint_count == 3 ? r.y() - p.y() : 0, 0.0);
   state.ring.Stepped(leg);
   if (delta.norm() < std::max(std::abs(stroke) / 4, kSmallestStep)) {

@@ -226,13 +226,15 @@ TEST(RobotFile, EightLeggedRobotGetsItsRingFromGeometry) {
 
 TEST(RobotFile, ReadsTheWalkingDefaultsAndLeavesUnsetOnesUnset) {
   const RobotModel all = ParseRobotYaml(kCrawler +
-                                            "walking: {stroke: 0.08, max_foot_speed: 0.2, "
+                                            "walking: {stroke: 0.08, turn_stroke: 0.05, "
+                                            "max_foot_speed: 0.2, "
                                             "step_speed: 0.3, step_height: 0.02, "
                                             "paused_step_descent_speed: 0.1, "
                                             "paused_step_descent_high_factor: 2, "
                                             "yaw_per_step_group: true, hold_waiting_legs: true}\n",
                                         "test.yaml");
   EXPECT_EQ(all.walking.stroke, 0.08);
+  EXPECT_EQ(all.walking.turn_stroke, 0.05);
   EXPECT_EQ(all.walking.max_foot_speed, 0.2);
   EXPECT_EQ(all.walking.step_speed, 0.3);
   EXPECT_EQ(all.walking.step_height, 0.02);
@@ -245,6 +247,7 @@ TEST(RobotFile, ReadsTheWalkingDefaultsAndLeavesUnsetOnesUnset) {
   EXPECT_FALSE(one.walking.max_foot_speed.has_value());
   const RobotModel none = ParseRobotYaml(kCrawler, "test.yaml");
   EXPECT_FALSE(none.walking.stroke.has_value());
+  EXPECT_FALSE(none.walking.turn_stroke.has_value());
   EXPECT_FALSE(none.walking.max_foot_speed.has_value());
   EXPECT_FALSE(none.walking.step_speed.has_value());
   EXPECT_FALSE(none.walking.step_height.has_value());
@@ -257,6 +260,7 @@ TEST(RobotFile, ReadsTheWalkingDefaultsAndLeavesUnsetOnesUnset) {
 TEST(RobotFileRejects, WalkingDefaultsOutOfRangeOrUnknown) {
   EXPECT_TRUE(RejectsField(kCrawler + "walking: {stroke: 0}\n", "walking.stroke"));
   EXPECT_TRUE(RejectsField(kCrawler + "walking: {stroke: 0.6}\n", "walking.stroke"));
+  EXPECT_TRUE(RejectsField(kCrawler + "walking: {turn_stroke: 0}\n", "walking.turn_stroke"));
   EXPECT_TRUE(
       RejectsField(kCrawler + "walking: {max_foot_speed: 0.004}\n", "walking.max_foot_speed"));
   EXPECT_TRUE(

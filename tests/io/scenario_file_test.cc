@@ -274,8 +274,8 @@ TEST(ScenarioFile, TheTerrainLevelAndMovementNumbersAreRead) {
                            "collision_lag: 0.01, paused_step_descent_speed: 0.06, "
                            "paused_step_descent_high_factor: 1.5, trial_depth: 0.08, "
                            "deep_foothold_readings: 5, skip_patience: 5}\n"
-                           "movement: {stroke: 0.08, step_height: 0.04, step_speed: 0.5, "
-                           "latch_support: false, hold_waiting_legs: true}\n");
+                           "movement: {stroke: 0.08, turn_stroke: 0.03, step_height: 0.04, "
+                           "step_speed: 0.5, latch_support: false, hold_waiting_legs: true}\n");
   EXPECT_EQ(s.terrain_level.support_fraction, 0.4);
   EXPECT_EQ(s.terrain_level.descent_speed, 0.1);
   EXPECT_EQ(s.terrain_level.search_step, 0.03);
@@ -289,6 +289,7 @@ TEST(ScenarioFile, TheTerrainLevelAndMovementNumbersAreRead) {
   EXPECT_EQ(s.terrain_level.skip_patience, 5.0);
   EXPECT_TRUE(s.terrain_level.foothold_search);  // the switches keep their defaults
   EXPECT_EQ(s.movement.stroke, 0.08);
+  EXPECT_EQ(s.movement.turn_stroke, 0.03);
   EXPECT_EQ(s.movement.step_height, 0.04);
   EXPECT_EQ(s.movement.step_speed, 0.5);
   EXPECT_FALSE(s.movement.latch_support);
@@ -301,6 +302,7 @@ TEST(ScenarioFile, TheTerrainLevelAndMovementNumbersAreRead) {
   EXPECT_NEAR(plain.movement.stroke, kStrokeReachFraction * 0.0482, 0.002);
   EXPECT_TRUE(plain.movement.latch_support);
   EXPECT_FALSE(plain.movement.hold_waiting_legs);
+  EXPECT_FALSE(plain.movement.turn_stroke.has_value());  // the stroke
 }
 
 // A robot file's walking defaults (octopod3 and genghis2 have them) are a walking scenario's
@@ -321,6 +323,8 @@ TEST(ScenarioFile, TheRobotsWalkingDefaultsApplyWhenItWalksUnlessTheScenarioSets
   EXPECT_EQ(standing.posture_level.max_foot_speed, BalanceConfig().max_foot_speed);
   const Scenario genghis = Parse("name: t\nrobot: genghis2\n" + walks);
   EXPECT_EQ(genghis.movement.step_speed, 0.15);
+  EXPECT_EQ(genghis.movement.stroke, 0.055);
+  EXPECT_EQ(genghis.movement.turn_stroke, 0.0385);
   EXPECT_EQ(genghis.terrain_level.paused_step_descent_speed, 0.15);
   const Scenario own_descent =
       Parse("name: t\nrobot: genghis2\n" + walks + "terrain_level: {search_step: 0.03}\n");
@@ -329,6 +333,7 @@ TEST(ScenarioFile, TheRobotsWalkingDefaultsApplyWhenItWalksUnlessTheScenarioSets
   const Scenario switches = Parse("name: t\nrobot: genghis2-contacts\n" + walks);
   EXPECT_NEAR(switches.movement.stroke, kStrokeReachFraction * 0.0482, 0.002);  // its reach
   EXPECT_EQ(switches.movement.step_speed, MovementConfig().step_speed);
+  EXPECT_FALSE(switches.movement.turn_stroke.has_value());
   EXPECT_EQ(switches.posture_level.max_foot_speed, BalanceConfig().max_foot_speed);
 }
 
@@ -356,6 +361,8 @@ TEST(ScenarioFileRejects, TerrainLevelAndMovementNumbersOutOfRange) {
       {"terrain_level: {deep_foothold_readings: 101}", "terrain_level.deep_foothold_readings"},
       {"terrain_level: {deep_foothold_readings: 3.5}", "terrain_level.deep_foothold_readings"},
       {"movement: {stroke: 0.6}", "movement.stroke"},
+      {"movement: {turn_stroke: -0.01}", "movement.turn_stroke"},
+      {"movement: {turn_stroke: .nan}", "movement.turn_stroke"},
       {"movement: {step_height: 0}", "movement.step_height"},
       {"movement: {step_speed: .inf}", "movement.step_speed"},
       {"movement: {step_speed: fast}", "movement.step_speed"},

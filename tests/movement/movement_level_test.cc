@@ -217,6 +217,73 @@ TEST(MovementLevel, AFailedFootholdsLegIsLiftedBackOnlyOnceItsNeighboursAreDown)
   EXPECT_EQ(terrain.legs[2].mode, LegTerrainMode::kShift);
 }
 
+// At an inversion a step under way is undone: its foot goes back to the foothold it left. That
+// foothold stays on the ground while the body goes on, so with a long stroke it can lie beyond
+// the leg's comfortable reach (hexapod3: 0.8 of 9 cm); then the foot goes no farther back than
+// a step the new way would put it, the back of the stroke, unless undo_within_stroke is off. A
+// foothold within reach is gone back to as it is, and so is a failed one (ground known to bear).
+TEST(MovementLevel, AtAnInversionAStepUnderWayGoesBackToItsFootholdIfItReachesIt) {
+  const RobotModel robot = testing::ShippedRobot("hexapod3");
+  const Posture feet = ReferencePosture(robot);
+  const double reference_x = robot.legs[0].p_BF_reference.x();
+  constexpr DriveCommand kBack{.speed = -1.0, .turn = 0.0};
+  struct Case {
+    bool within;
+    double origin_behind;  // m, how far behind the reference the step left its foothold
+    bool failed;
+    double goal_behind;  // m, where the foot is sent back to
+  };
+  for (const Case& c : {Case{true, 0.08, false, 0.03}, Case{false, 0.08, false, 0.08},
+                        Case{true, 0.05, false, 0.05}, Case{true, 0.08, true, 0.08}}) {
+    MovementConfig config;  // stroke 0.06: the back of a backward stroke 3 cm behind
+    config.undo_within_stroke = c.within;
+    const MovementLevel level(robot, config);
+    MovementState state = level.InitialState();
+    state.last_direction = c.failed ? -1.0 : 1.0;  // walking ahead until now: an inversion
+    TerrainState terrain;
+    for (int i = 0; i < robot.leg_count; ++i) terrain.legs[i].support = Support::kLoaded;
+    terrain.legs[0].mode = c.failed ? LegTerrainMode::kFailed : LegTerrainMode::kShift;
+    terrain.legs[0].stepping = true;
+    terrain.legs[0].step_origin = feet.p_BF[0] - Vec3(c.origin_behind, 0.0, 0.0);
+    level.Step(kBack, feet, state, terrain);
+    EXPECT_EQ(terrain.legs[0].mode, LegTerrainMode::kShift);
+    EXPECT_NEAR(terrain.legs[0].shift_goal.x(), reference_x - c.goal_behind, 1e-9)
+        << "within " << c.within << ", " << c.origin_behind << " m behind, failed " << c.failed;
+  }
+}
+
+// Turning moves each side's stroke by the turn stroke (the stroke unless set), within the
+// longer of the two: a robot may walk with long strokes and turn with shorter ones.
+TEST(MovementLevel, ATurnChangesEachSidesStrokeByTheTurnStroke) {
+  const RobotModel robot = testing::ShippedRobot("hexapod3");  // leg 1 left, leg 2 right
+  MovementConfig config;
+  config.stroke = 0.06;
+  const MovementLevel paper(robot, config);
+  config.turn_stroke = 0.04;
+  const MovementLevel shorter(robot, config);
+  const auto strokes = [](const MovementLevel& level, double speed, double turn) {
+    const DriveCommand command{.speed = speed, .turn = turn};
+    return std::array<double, 2>{level.StrokeOf(0, command), level.StrokeOf(1, command)};
+  };
+  using Pair = std::array<double, 2>;
+  const auto expect = [](const Pair& got, const Pair& want) {
+    EXPECT_NEAR(got[0], want[0], 1e-12);
+    EXPECT_NEAR(got[1], want[1], 1e-12);
+  };
+  expect(strokes(paper, 1.0, 0.0), Pair{0.06, 0.06});
+  expect(strokes(paper, 0.0, 1.0), Pair{-0.06, 0.06});  // turning left on the spot
+  expect(strokes(paper, 1.0, 0.5), Pair{0.03, 0.06});   // the outer side at most the stroke
+  expect(strokes(paper, 0.5, -0.25), Pair{0.045, 0.015});
+  expect(strokes(shorter, 1.0, 0.0), Pair{0.06, 0.06});
+  expect(strokes(shorter, 0.0, 1.0), Pair{-0.04, 0.04});
+  expect(strokes(shorter, 1.0, 0.5), Pair{0.04, 0.06});
+  expect(strokes(shorter, 0.5, -0.25), Pair{0.04, 0.02});
+  config.stroke = 0.03;  // a turn stroke longer than the stroke bounds the strokes instead
+  const MovementLevel longer(robot, config);
+  expect(strokes(longer, 0.0, 1.0), Pair{-0.04, 0.04});
+  expect(strokes(longer, 1.0, 0.5), Pair{0.01, 0.04});
+}
+
 // On Genghis II a supporting leg's load cannot be read while the balances move its joints. With
 // the latch, a leg last read as loaded still counts as on the ground, and its neighbours step;
 // without it (the paper's robot) they wait for a fresh reading. A leg last read as unloaded, or

@@ -81,17 +81,18 @@ TEST(WalksOnFlatGroundOctopod3, KeepsRuleOneByTheGroundTruthAndWalksFasterThanTh
   EXPECT_GT(r.metrics.mean_speed, 0.05);
 }
 
-// genghis2 with load sensing only, with its robot file's walking defaults: its steps come down
-// at 0.15 m/s between the pauses its load readings need (0.3 while well above the foothold they
-// left), and the balances move the feet at up to 0.12 m/s (3.1 cm/s when written; 2.92 before
-// the twenty-first session, 2.74 before its steps came down where aimed, 2.07 with the
-// controller's defaults, 1.41 with the paper's descent; the paper's robot 5).
+// genghis2 with load sensing only, with its robot file's walking defaults: a 5.5 cm stroke
+// (each leg steps alike with the yaw read per tripod), its steps come down at 0.15 m/s between
+// the pauses its load readings need (0.3 while well above the foothold they left), and the
+// balances move the feet at up to 0.12 m/s (3.95 to 4.16 cm/s from 4 starts when written; 3.0
+// to 3.1 with the 3.85 cm stroke before the twenty-second session, 2.92 before the twenty-first,
+// 2.07 with the controller's defaults, 1.41 with the paper's descent; the paper's robot 5).
 TEST(WalksOnFlatGroundGenghis2,
-     KeepsRuleOneByTheGroundTruthAndWalksAtLeastTwoPointNineCentimetresASecond) {
+     KeepsRuleOneByTheGroundTruthAndWalksAtLeastThreePointEightCentimetresASecond) {
   const RunResult r = RunScenario(LoadShippedScenario("walking/flat-genghis2"));
   ExpectRuleOneAndSupportKept(r, 0.015);
   RecordProperty("mean_speed_cm_s", std::to_string(r.metrics.mean_speed * 100));
-  EXPECT_GT(r.metrics.mean_speed, 0.029);
+  EXPECT_GT(r.metrics.mean_speed, 0.038);
 }
 
 // Each leg's mean step along x in the body frame, from its foot's commanded position at lift-off
@@ -125,8 +126,9 @@ std::vector<double> MeanStepLengths(const Scenario& scenario) {
 // one on the other), so each half cycle the body yaws toward the swinging tripod and back, and
 // the lone leg of each tripod on its side is carried twice as far as its partners: genghis2's
 // middle legs step about 6 cm, the others about 3 (about 1.9 times their partners' when written,
-// from the controller's phases in the tick log).
-// Read per step group, each tripod's legs step alike (0.95 to 0.97).
+// from the controller's phases in the tick log; 1.73 and 1.81 at the 3.86 cm stroke since the
+// twenty-second session). Read per step group, each tripod's legs step alike (0.95 to 0.97 at
+// 3.86 cm; 0.92 and 0.98 at genghis2's 5.5 cm stroke, about 5.5 cm each).
 TEST(YawPerStepGroupGenghis2, EachTripodsLegsStepAlikeWhereThePapersSumsDoubleItsLoneLeg) {
   // legs 4 and 3 (0-based 3, 2): the lone legs of tripods 1-4-5 and 2-3-6 on their sides
   const auto lone_over_partners = [](const std::vector<double>& steps, int lone, int a, int b) {
@@ -139,9 +141,14 @@ TEST(YawPerStepGroupGenghis2, EachTripodsLegsStepAlikeWhereThePapersSumsDoubleIt
   };
   Scenario papers_sums = LoadShippedScenario("walking/flat-genghis2");
   papers_sums.posture_level.yaw_per_step_group = false;  // genghis2's walking default is true
+  // and at the stroke the paper's sums allow (the controller's default kept within reach):
+  // at genghis2's 5.5 cm the lone legs stepping double run into their joint limits
+  papers_sums.movement.stroke = 0.0386;
   const std::vector<double> paper = MeanStepLengths(papers_sums);
   const std::vector<double> per_group =
       MeanStepLengths(LoadShippedScenario("walking/flat-genghis2-yaw-per-step-group"));
+  RecordProperty("paper_steps", cm(paper));
+  RecordProperty("per_group_steps", cm(per_group));
   for (double step : per_group) EXPECT_GT(step, 0.02) << cm(per_group);
   EXPECT_GT(lone_over_partners(paper, 3, 0, 4), 1.6) << cm(paper);
   EXPECT_GT(lone_over_partners(paper, 2, 1, 5), 1.6) << cm(paper);

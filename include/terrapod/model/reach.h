@@ -22,4 +22,9 @@ double FrontReachPastBody(const RobotModel& robot, double height);
 // two directions (m). What bounds the default stroke (size_scaling.h).
 double StrokeReach(const RobotModel& robot);
 
+// The share of StrokeReach a foot is taken to comfortably reach: a margin for the body's sway as
+// it walks. The default stroke is kept within it, and a step undone at an inversion goes back
+// to its foothold only if that lies within it (movement_level.h).
+inline constexpr double kStrokeReachFraction = 0.8;
+
 }  // namespace terrapod

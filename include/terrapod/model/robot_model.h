@@ -101,6 +101,7 @@ struct SensorSuite {
 // (MovementConfig, BalanceConfig, TerrainConfig).
 struct WalkingDefaults {
   std::optional<double> stroke;          // m, the stroke at full speed
+  std::optional<double> turn_stroke;     // m, a full turn's change of the sides' strokes
   std::optional<double> max_foot_speed;  // m/s, how fast the balances may move a foot
   std::optional<double> step_speed;      // m/s, how fast a stepping foot is lifted and carried
   std::optional<double> step_height;     // m, how high a stepping foot is lifted

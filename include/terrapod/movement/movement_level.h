@@ -54,7 +54,12 @@ struct StepOrder {
 inline constexpr int kQuadrupedShiftPatience = 300;
 
 struct MovementConfig {
-  double stroke = 0.06;        // m, stroke length S at full speed
+  double stroke = 0.06;  // m, stroke length S at full speed
+  // m, how much a full turn command lengthens one side's stroke and shortens the other's (eq. 9
+  // reads the strokes that result); unset: the stroke. Shorter, a robot walks with long strokes
+  // and turns with the stroke its feet can follow round the body (a 2-joint foot swings about its
+  // mount, not about the body's centre; turning on the spot genghis2 lost Rule 1 at 5.5 cm).
+  std::optional<double> turn_stroke;
   double step_height = 0.025;  // m, how high a stepping foot is lifted
   double step_speed = 0.25;    // m/s, how fast it is lifted and carried forward
   // A supporting leg whose load cannot be read in this tick (on Genghis II, whenever the
@@ -69,6 +74,13 @@ struct MovementConfig {
   // rocked the body off a foot beside a stepping leg, turning on the spot; on for every robot,
   // hexapod3 came closer to walls than its test allows). genghis2's robot file sets it.
   bool hold_waiting_legs = false;
+  // At an inversion of direction, a leg that had begun a step goes back to the foothold it
+  // left, or, if that is now farther from its reference than the foot comfortably reaches
+  // (kStrokeReachFraction of StrokeReach, model/reach.h), no farther than a step the new way
+  // would put it: the foothold stays on the ground while the body goes on, and with genghis2's
+  // 5.5 cm stroke a 2-joint foot sent back to it came down at its joint limit. false: always
+  // all the way back to the foothold.
+  bool undo_within_stroke = true;
   // Quadrupeds: how far inside the triangle of the other three feet the body must be before a
   // leg lifts (m).
   double quadruped_margin = 0.015;
@@ -116,7 +128,8 @@ class MovementLevel {
   void Step(const DriveCommand& command, const Posture& feet, MovementState& state,
             TerrainState& terrain) const noexcept;
 
-  // The stroke of one leg for a command: per side, so that turning shortens one side.
+  // The stroke of one leg for a command: per side, so that turning shortens one side and
+  // lengthens the other, within the longer of the stroke and the turn stroke.
   double StrokeOf(int leg, const DriveCommand& command) const noexcept;
 
  private:
@@ -126,11 +139,16 @@ class MovementLevel {
   // nothing to step for, the tokens passed on without lifting. Returns true if it lifted.
   bool StartStep(int leg, const DriveCommand& command, const Posture& feet, MovementState& state,
                  TerrainState& terrain) const noexcept;
+  // Where a step of `leg` for `command` puts its foot along x in the body frame: the front of
+  // its stroke (the back when walking backwards).
+  double StrokeFront(int leg, const DriveCommand& command,
+                     const TerrainState& terrain) const noexcept;
   // Whether a leg owed a lift back must wait for it: a neighbour is in the air.
   bool AwaitsNeighbours(int leg, const TerrainState& terrain) const noexcept;
 
   RobotModel robot_;
   MovementConfig config_;
+  double comfortable_reach_;  // m, how far a foot comfortably reaches along x (model/reach.h)
 };
 
 }  // namespace terrapod

@@ -41,8 +41,9 @@ void ScaleLengthsAndSpeeds(double scale, BalanceConfig& posture, TerrainConfig& 
 // kStrokeReachFraction of StrokeReach (model/reach.h), the distance every foot can move ahead of
 // and behind its reference. A tripod's lone leg on its side is carried a whole stroke behind
 // the reference, so a longer stroke runs it into its joint limits (genghis2, whose 2-joint feet
-// reach 4.8 cm: its 6 cm default stroke becomes 3.8 cm). Like the scaling, it applies before a
-// robot file's walking section and a scenario's keys, which may set any stroke.
+// reach 4.8 cm: its 6 cm default stroke becomes 3.8 cm; its robot file sets 5.5, as the yaw read
+// per step group makes every leg step alike). Like the scaling, it applies before a robot
+// file's walking section and a scenario's keys, which may set any stroke.
 void FitStrokeToReach(const RobotModel& robot, MovementConfig& movement);
 
 // Both, for `robot`: its defaults scaled by SizeScale, and the stroke kept within its reach.

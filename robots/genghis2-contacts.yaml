@@ -63,3 +63,13 @@ legs:
 
 # Around the body: down the left side, back up the right (the same as derived from geometry).
 neighbour_ring: [1, 3, 5, 6, 4, 2]
+
+# How the controller walks it (docs/robot-format.md, walking): as genghis2 (robots/genghis2.yaml)
+# but for its steps' descent, which with switches needs no pauses: a 5.5 cm stroke, turning with
+# 3.85 cm, steps lifted and carried at 0.15 m/s, the balances moving a foot at up to 0.12 m/s,
+# the yaw balance read per tripod. scenarios/walking: smooth ground 4.8 cm/s with no Rule 1 tick
+# by the ground truth (the controller's defaults: 3.0 cm/s, 163 to 210 ticks), the inversions of
+# direction clean, turning on the spot 10.9 deg/s (docs/walking-experiments.md, "Twenty-second
+# session").
+walking: {stroke: 0.055, turn_stroke: 0.0385, max_foot_speed: 0.12, step_speed: 0.15,
+          yaw_per_step_group: true}

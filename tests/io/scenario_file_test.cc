@@ -305,9 +305,9 @@ TEST(ScenarioFile, TheTerrainLevelAndMovementNumbersAreRead) {
   EXPECT_FALSE(plain.movement.turn_stroke.has_value());  // the stroke
 }
 
-// A robot file's walking defaults (octopod3 and genghis2 have them) are a walking scenario's
-// unless it sets its own; a scenario that does not walk (the movement level off), and a robot
-// without them (genghis2-contacts), keep the controller's defaults.
+// A robot file's walking defaults (octopod3, genghis2 and genghis2-contacts have them) are a
+// walking scenario's unless it sets its own; a scenario that does not walk (the movement level
+// off), and a robot without them (quadruped3), keep the controller's defaults.
 TEST(ScenarioFile, TheRobotsWalkingDefaultsApplyWhenItWalksUnlessTheScenarioSetsItsOwn) {
   const std::string walks = "levels: {posture: true, terrain: true, movement: true}\n";
   const std::string octopod = "name: t\nrobot: octopod3\n" + walks;
@@ -331,10 +331,15 @@ TEST(ScenarioFile, TheRobotsWalkingDefaultsApplyWhenItWalksUnlessTheScenarioSets
   EXPECT_EQ(own_descent.terrain_level.paused_step_descent_speed, 0.15);  // the robot's, still
   EXPECT_EQ(own_descent.terrain_level.search_step, 0.03);
   const Scenario switches = Parse("name: t\nrobot: genghis2-contacts\n" + walks);
-  EXPECT_NEAR(switches.movement.stroke, kStrokeReachFraction * 0.0482, 0.002);  // its reach
-  EXPECT_EQ(switches.movement.step_speed, MovementConfig().step_speed);
-  EXPECT_FALSE(switches.movement.turn_stroke.has_value());
-  EXPECT_EQ(switches.posture_level.max_foot_speed, BalanceConfig().max_foot_speed);
+  EXPECT_EQ(switches.movement.stroke, 0.055);
+  EXPECT_TRUE(switches.posture_level.yaw_per_step_group);
+  EXPECT_EQ(switches.terrain_level.paused_step_descent_speed,  // its file does not set it
+            TerrainConfig().paused_step_descent_speed);
+  const Scenario quadruped = Parse("name: t\nrobot: quadruped3\n" + walks);
+  EXPECT_EQ(quadruped.movement.stroke, MovementConfig().stroke);  // within its 9 cm reach
+  EXPECT_EQ(quadruped.movement.step_speed, MovementConfig().step_speed);
+  EXPECT_FALSE(quadruped.movement.turn_stroke.has_value());
+  EXPECT_EQ(quadruped.posture_level.max_foot_speed, BalanceConfig().max_foot_speed);
 }
 
 TEST(ScenarioFileRejects, TerrainLevelAndMovementNumbersOutOfRange) {

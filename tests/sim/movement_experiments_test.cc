@@ -99,15 +99,17 @@ TEST_P(Inversion, ASuddenBackwardCommandExchangesTheTokensOnceAndTheRobotWalksBa
   EXPECT_EQ(r.metrics.rule1_violations, 0);
 }
 
-INSTANTIATE_TEST_SUITE_P(Robots, Inversion, ::testing::Values("genghis2", "hexapod3", "octopod3"),
+INSTANTIATE_TEST_SUITE_P(Robots, Inversion,
+                         ::testing::Values("genghis2", "genghis2-contacts", "hexapod3", "octopod3"),
                          ParamName());
 
 // Opposite strokes on the two sides turn the robot on the spot, left for turn > 0. The paper's
-// Genghis II turns at about 8 deg/s; ours does at least that with foot switches, and hexapod3
-// and octopod3 with their robot files' walking defaults (10.6 and 9.0 deg/s when written; 7.6
-// and 6.5 with the controller's defaults). (Load-only genghis2 turns at 5.7 deg/s: reported in
-// issue 5, checked below only for direction, staying on the spot, Rule 1 by the ground truth
-// and not falling; it had 170 Rule 1 ticks before the latch.)
+// Genghis II turns at about 8 deg/s; ours does at least that with foot switches (10.9 deg/s
+// from 4 starts with its walking defaults, 10.1 before), and hexapod3 and octopod3 with their
+// robot files' walking defaults (10.6 and 9.0 deg/s when written; 7.6 and 6.5 with the
+// controller's defaults). Load-only genghis2 has its own case below (8.5 deg/s asked). Each
+// also turns left without wandering and with no Rule 1 tick by the ground truth
+// (TurnsOnTheSpot; genghis2-contacts had 1 to 8 ticks before its walking defaults).
 class TurnsAsFastAsThePapersRobot : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(TurnsAsFastAsThePapersRobot, AtLeastEightDegreesASecond) {
@@ -134,12 +136,14 @@ TEST_P(TurnsOnTheSpot, LeftWithoutWandering) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Robots, TurnsOnTheSpot,
-                         ::testing::Values("genghis2", "hexapod3", "octopod3"), ParamName());
+                         ::testing::Values("genghis2", "genghis2-contacts", "hexapod3", "octopod3"),
+                         ParamName());
 
 // The paper's own robot, load sensing only, with its robot file's walking defaults: faster than
 // the paper's 8 degrees per second (9.2 when written from 4 starts, with its steps' faster
-// descent and held waiting legs; 8.0 before, 7.7 before its steps came down where aimed, 5.7
-// with the controller's defaults), with no Rule 1 tick (TurnsOnTheSpot).
+// descent and held waiting legs; 8.9 to 9.3 with the 3.85 cm turn stroke of the twenty-second
+// session; 8.0 before, 7.7 before its steps came down where aimed, 5.7 with the controller's
+// defaults), with no Rule 1 tick (TurnsOnTheSpot).
 TEST(TurnsOnTheSpotGenghis2, AsFastAsThePapersRobot) {
   const RunResult r = RunScenario(LoadShippedScenario("walking/turn-on-spot-genghis2"));
   RecordProperty("yaw_rate_deg_s", std::to_string((r.metrics.mean_yaw_rate * 57.2958)));

@@ -18,8 +18,8 @@ class WalksOnFlatGround : public ::testing::TestWithParam<std::string> {};
 // level applies it: no two neighbours in transfer or skip together).
 //
 // By the ground truth (rule1_violations: ticks in which two neighbouring feet touched nothing
-// for the whole tick) genghis2 and hexapod3 keep Rule 1, asserted below; genghis2-contacts
-// does not yet (issue 5): recorded here, not asserted.
+// for the whole tick) genghis2, genghis2-contacts, hexapod3 and octopod3 keep Rule 1, asserted
+// below: recorded here.
 TEST_P(WalksOnFlatGround, AdvancesWithEveryLegSteppingAndNeverTwoNeighboursSwinging) {
   const Scenario scenario = LoadShippedScenario("walking/flat-" + GetParam());
   int swinging_together = 0, off_support_together = 0;
@@ -156,10 +156,23 @@ TEST(YawPerStepGroupGenghis2, EachTripodsLegsStepAlikeWhereThePapersSumsDoubleIt
   EXPECT_NEAR(lone_over_partners(per_group, 2, 1, 5), 1.0, 0.2) << cm(per_group);
 }
 
-// genghis2-contacts with the yaw read per step group and the balances solved together: the
-// tripods step as groups and by the ground truth no foot beside a stepping one leaves the
-// ground (the defaults: 3.0 cm/s with 163 to 210 Rule 1 ticks), at more than 4 cm/s (4.30 to
-// 4.31 from 3 starts when written).
+// genghis2-contacts with its robot file's walking defaults (genghis2's but for the paused
+// descent: a 5.5 cm stroke, the yaw read per tripod, the balances at up to 0.12 m/s, steps
+// carried at 0.15 m/s): by the ground truth no foot beside a stepping one leaves the ground,
+// at 4.78 to 4.79 cm/s from 4 starts when written (the controller's defaults: 3.0 cm/s with 163
+// to 210 Rule 1 ticks; least margin 3.9 cm). Not three times load-sensing genghis2's speed: the
+// paper's prediction is for its slow descent (FootSwitches below).
+TEST(WalksOnFlatGroundGenghis2Contacts,
+     KeepsRuleOneByTheGroundTruthAndWalksAtLeastFourPointFiveCentimetresASecond) {
+  const RunResult r = RunScenario(LoadShippedScenario("walking/flat-genghis2-contacts"));
+  ExpectRuleOneAndSupportKept(r, 0.02);
+  RecordProperty("mean_speed_cm_s", std::to_string(r.metrics.mean_speed * 100));
+  EXPECT_GT(r.metrics.mean_speed, 0.045);
+}
+
+// The same with the balances solved together as well (posture_level.coupled): 4.96 to 4.99
+// cm/s from 4 starts when written (4.30 to 4.31 with the controller's 3.86 cm stroke, before
+// the twenty-second session gave genghis2-contacts its walking defaults).
 TEST(WalksOnFlatGroundGenghis2Contacts, SteadyKeepsRuleOneByTheGroundTruthAboveFourCentimetres) {
   const RunResult r = RunScenario(LoadShippedScenario("walking/flat-genghis2-contacts-steady"));
   RecordProperty("mean_speed_cm_s", std::to_string(r.metrics.mean_speed * 100));

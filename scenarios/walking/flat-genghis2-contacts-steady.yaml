@@ -2,7 +2,9 @@
 # together (posture_level.coupled): the tripods step as groups, the body neither yaws nor pitches
 # back and forth, and no foot beside a stepping one leaves the ground (docs/scenarios.md,
 # posture_level; docs/walking-experiments.md, "Twentieth session"). Not the defaults: on steps
-# this is worse.
+# the coupled solve is worse. Since the twenty-second session genghis2-contacts' robot file reads
+# the yaw per step group by default (and walks without a Rule 1 tick here even without the
+# coupled solve); the key keeps this case so if that changes.
 name: flat-genghis2-contacts-steady
 robot: genghis2-contacts
 duration: 30

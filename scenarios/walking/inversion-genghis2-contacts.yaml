@@ -1,5 +1,6 @@
 # A sudden forward-to-backward command at t = 12 s (the paper's Figure 6): every token is
-# exchanged, the legs that had begun a step undo it, and the robot walks back.
+# exchanged, the legs that had begun a step undo it, and the robot walks back. genghis2 with
+# foot switches (inversion-genghis2.yaml is the paper's load-sensing robot).
 name: inversion-genghis2-contacts
 robot: genghis2-contacts
 duration: 30

@@ -148,12 +148,13 @@ void MovementLevel::Step(const DriveCommand& command, const Posture& feet, Movem
     leg.searching = false;
     leg.awaits_lift_back = false;
     Vec3 r = leg.step_origin;
-    const double behind = std::abs(r.x() - robot_.legs[i].p_BF_reference.x());
+    const double from_reference = std::abs(r.x() - robot_.legs[i].p_BF_reference.x());
     if (leg.mode != LegTerrainMode::kFailed && config_.undo_within_stroke &&
-        behind > comfortable_reach_) {
-      // The foothold left is fixed on the ground, and the body has gone on over it since the
-      // lift: with a long stroke it can lie beyond the leg's reach (a 2-joint leg then came
-      // down at its joint limit). Then no farther than a step the new way would go.
+        from_reference > comfortable_reach_) {
+      // An inversion (a failed foothold goes back as it is): the foothold left is fixed on the
+      // ground, and the body has gone on over it since the lift, so with a long stroke it can
+      // lie beyond the leg's reach (a 2-joint leg then came down at its joint limit). Then no
+      // farther than a step the new way would go.
       const double front = StrokeFront(i, command, terrain);
       r.x() = direction < 0 ? std::max(r.x(), front) : std::min(r.x(), front);
     }

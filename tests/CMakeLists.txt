@@ -62,7 +62,7 @@ set_tests_properties(cli.sensing_rejects.missing-log PROPERTIES LABELS scenario)
 # stroke, 0.625 x 6 cm, then kept within 0.8 of its feet's reach)
 add_test(NAME cli.robot.prints_size_scale COMMAND $<TARGET_FILE:terrapod> robot hexapod3-small)
 set_tests_properties(cli.robot.prints_size_scale PROPERTIES LABELS scenario
-  PASS_REGULAR_EXPRESSION "every foot reaches 4.4 cm ahead of and behind its reference foot\nsize: stands 5.0 cm high, outside the 8 to 10 cm [^\n]* scaled by 0.625\nwalking: stroke 3.5 cm, turning by 3.5 cm, balances' foot speed up to 0.0312 m/s, steps lifted 1.6 cm at 0.156 m/s")
+  PASS_REGULAR_EXPRESSION "every foot reaches 4.4 cm ahead of and behind its reference foot\nsize: stands 5.0 cm high, outside the 8 to 10 cm [^\n]* scaled by 0.625\nwalking: stroke 3.52 cm, turning by 3.52 cm, balances' foot speed up to 0.0312 m/s, steps lifted 1.6 cm at 0.156 m/s")
 add_test(NAME cli.sweep_rejects.bad-set
   COMMAND ${expect} "--set: expected KEY=VALUE" $<TARGET_FILE:terrapod> sweep stand-flat --set seed
   --out ${CMAKE_CURRENT_BINARY_DIR}/sweep-bad)

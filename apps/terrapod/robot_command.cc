@@ -82,7 +82,7 @@ void AddRobotCommand(CLI::App& app) {
     const WalkingDefaults& w = robot.walking;
     const auto from = [](const std::optional<double>& v) { return v ? " (robot file)" : ""; };
     std::printf(
-        "walking: stroke %.1f cm%s, turning by %.1f cm%s, balances' foot speed up to %.3g m/s%s, "
+        "walking: stroke %.3g cm%s, turning by %.3g cm%s, balances' foot speed up to %.3g m/s%s, "
         "steps lifted %.1f cm%s at %.3g m/s%s",
         100 * w.stroke.value_or(movement.stroke), from(w.stroke),
         100 * w.turn_stroke.value_or(w.stroke.value_or(movement.stroke)), from(w.turn_stroke),

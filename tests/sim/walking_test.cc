@@ -60,14 +60,20 @@ void ExpectRuleOneAndSupportKept(const RunResult& r, double least_margin) {
   EXPECT_GT(*r.metrics.min_stability_margin, least_margin);
 }
 
+// A shipped run on smooth ground that keeps Rule 1 and its support (above) and walks faster
+// than `least_speed` (m/s).
+void ExpectFlatWalk(const std::string& name, double least_margin, double least_speed) {
+  const RunResult r = RunScenario(LoadShippedScenario(name));
+  ExpectRuleOneAndSupportKept(r, least_margin);
+  ::testing::Test::RecordProperty("mean_speed_cm_s", std::to_string(r.metrics.mean_speed * 100));
+  EXPECT_GT(r.metrics.mean_speed, least_speed);
+}
+
 // Faster than the paper's Genghis II (5 cm/s) too, with its robot file's walking defaults (a
 // 7 cm stroke, the balances at up to 0.1 m/s): 6.44 cm/s when written (4.3 with the
 // controller's defaults).
 TEST(WalksOnFlatGroundHexapod3, KeepsRuleOneByTheGroundTruthAndWalksFasterThanThePapersRobot) {
-  const RunResult r = RunScenario(LoadShippedScenario("walking/flat-hexapod3"));
-  ExpectRuleOneAndSupportKept(r, 0.04);
-  RecordProperty("mean_speed_cm_s", std::to_string(r.metrics.mean_speed * 100));
-  EXPECT_GT(r.metrics.mean_speed, 0.05);
+  ExpectFlatWalk("walking/flat-hexapod3", 0.04, 0.05);
 }
 
 // Eight legs, Rule 1 as is: the same, by the ground truth, with a wider margin (13.9 cm when
@@ -75,10 +81,7 @@ TEST(WalksOnFlatGroundHexapod3, KeepsRuleOneByTheGroundTruthAndWalksFasterThanTh
 // Genghis II (5 cm/s): with its robot file's walking defaults (a 7 cm stroke, the balances at
 // up to 0.2 m/s) it walks 6.3 cm/s (4.2 with the controller's defaults).
 TEST(WalksOnFlatGroundOctopod3, KeepsRuleOneByTheGroundTruthAndWalksFasterThanThePapersRobot) {
-  const RunResult r = RunScenario(LoadShippedScenario("walking/flat-octopod3"));
-  ExpectRuleOneAndSupportKept(r, 0.08);
-  RecordProperty("mean_speed_cm_s", std::to_string(r.metrics.mean_speed * 100));
-  EXPECT_GT(r.metrics.mean_speed, 0.05);
+  ExpectFlatWalk("walking/flat-octopod3", 0.08, 0.05);
 }
 
 // genghis2 with load sensing only, with its robot file's walking defaults: a 5.5 cm stroke
@@ -89,10 +92,7 @@ TEST(WalksOnFlatGroundOctopod3, KeepsRuleOneByTheGroundTruthAndWalksFasterThanTh
 // 2.07 with the controller's defaults, 1.41 with the paper's descent; the paper's robot 5).
 TEST(WalksOnFlatGroundGenghis2,
      KeepsRuleOneByTheGroundTruthAndWalksAtLeastThreePointEightCentimetresASecond) {
-  const RunResult r = RunScenario(LoadShippedScenario("walking/flat-genghis2"));
-  ExpectRuleOneAndSupportKept(r, 0.015);
-  RecordProperty("mean_speed_cm_s", std::to_string(r.metrics.mean_speed * 100));
-  EXPECT_GT(r.metrics.mean_speed, 0.038);
+  ExpectFlatWalk("walking/flat-genghis2", 0.015, 0.038);
 }
 
 // Each leg's mean step along x in the body frame, from its foot's commanded position at lift-off
@@ -164,10 +164,7 @@ TEST(YawPerStepGroupGenghis2, EachTripodsLegsStepAlikeWhereThePapersSumsDoubleIt
 // paper's prediction is for its slow descent (FootSwitches below).
 TEST(WalksOnFlatGroundGenghis2Contacts,
      KeepsRuleOneByTheGroundTruthAndWalksAtLeastFourPointFiveCentimetresASecond) {
-  const RunResult r = RunScenario(LoadShippedScenario("walking/flat-genghis2-contacts"));
-  ExpectRuleOneAndSupportKept(r, 0.02);
-  RecordProperty("mean_speed_cm_s", std::to_string(r.metrics.mean_speed * 100));
-  EXPECT_GT(r.metrics.mean_speed, 0.045);
+  ExpectFlatWalk("walking/flat-genghis2-contacts", 0.02, 0.045);
 }
 
 // The same with the balances solved together as well (posture_level.coupled): 4.96 to 4.99

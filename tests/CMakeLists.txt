@@ -81,6 +81,15 @@ add_test(NAME cli.run.check_exit_status
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_check.sh $<TARGET_FILE:terrapod>
   ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect)
 set_tests_properties(cli.run.check_exit_status PROPERTIES LABELS scenario)
+# terrapod run --start K reruns bench's start K (the same result), and a start out of range is
+# bad input
+add_test(NAME cli.run.start_as_bench
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_start.sh $<TARGET_FILE:terrapod>
+  ${CMAKE_CURRENT_SOURCE_DIR}/cli/mini-course/flat/flat-genghis2.yaml)
+set_tests_properties(cli.run.start_as_bench PROPERTIES LABELS scenario)
+add_test(NAME cli.run_rejects.start-out-of-range
+  COMMAND ${expect} "--start" $<TARGET_FILE:terrapod> run stand-flat --start 101 --quiet)
+set_tests_properties(cli.run_rejects.start-out-of-range PROPERTIES LABELS scenario)
 add_test(NAME cli.bench.mini_course
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/bench_check.sh $<TARGET_FILE:terrapod>
   ${CMAKE_CURRENT_SOURCE_DIR}/cli/mini-course ${CMAKE_CURRENT_BINARY_DIR}/bench-check)

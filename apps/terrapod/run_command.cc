@@ -9,6 +9,7 @@
 #include <string>
 
 #include "scenario_path.h"
+#include "sim/bench_runner.h"
 #include "sim/result_json.h"
 #include "sim/scenario_runner.h"
 #include "sim/tick_log.h"
@@ -32,6 +33,7 @@ struct RunOptions {
   std::string json;
   std::string log;
   std::string gait_svg;
+  int start = 0;  // a bench start (sim::PerturbStart); 0: the scenario's own
   bool quiet = false;
   bool check = false;
 };
@@ -78,7 +80,8 @@ void PrintSummary(const sim::RunResult& r) {
 }
 
 void Run(const RunOptions& o) {
-  const Scenario scenario = LoadScenarioFile(ResolveScenarioPath(o.scenario));
+  Scenario scenario = LoadScenarioFile(ResolveScenarioPath(o.scenario));
+  sim::PerturbStart(o.start, scenario);
   const bool progress = !o.quiet && isatty(STDERR_FILENO);
   std::unique_ptr<sim::TickLog> log;
   if (!o.log.empty())
@@ -131,6 +134,11 @@ void AddRunCommand(CLI::App& app) {
   cmd->add_option("--log", o->log, "Write a CSV row per control tick to this file (default: none)");
   cmd->add_option("--gait-svg", o->gait_svg,
                   "Draw the gait diagram of the run to this SVG file (default: none)");
+  cmd->add_option("--start", o->start,
+                  "Start as terrapod bench's start K does (--starts N runs 0 to N-1): moved by up "
+                  "to 1 cm and turned by up to 2 degrees, so a bench run can be rerun with a log "
+                  "(default: 0, the scenario's own start)")
+      ->check(CLI::Range(0, 100));
   cmd->add_flag("--quiet", o->quiet, "Print nothing but errors (default: off)");
   cmd->add_flag("--check", o->check,
                 "Exit with status 3 unless the run is a success: the goal reached (without one, "

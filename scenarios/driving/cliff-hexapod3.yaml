@@ -1,5 +1,5 @@
 # A cliff ahead: the front legs' foothold searches fail, the robot walks back, turns away
-# (137 degrees by odometry, beyond the paper's 90) and walks on, never falling off the edge.
+# (155 degrees by odometry, beyond the paper's 90) and walks on, never falling off the edge.
 name: cliff-hexapod3
 robot: hexapod3
 duration: 90

@@ -1,5 +1,5 @@
 # A cliff ahead, eight legs, the drive level on: the range sensors see the drop, the robot walks
-# back, turns away (137 degrees by odometry) and walks on, never falling off the edge.
+# back, turns away (155 degrees by odometry) and walks on, never falling off the edge.
 name: cliff-octopod3
 robot: octopod3
 duration: 90

@@ -155,7 +155,7 @@ void MovementLevel::Step(const DriveCommand& command, const Posture& feet, Movem
       // ground, and the body has gone on over it since the lift, so with a long stroke it can
       // lie beyond the leg's reach (a 2-joint leg then came down at its joint limit). Then no
       // farther than a step the new way would go.
-      const double front = StrokeFront(i, command, terrain);
+      const double front = StrokeFront(i, StrokeOf(i, command), terrain);
       r.x() = direction < 0 ? std::max(r.x(), front) : std::min(r.x(), front);
     }
     const Vec3& p = feet.p_BF[i];
@@ -280,9 +280,8 @@ bool MovementLevel::AwaitsNeighbours(int leg, const TerrainState& terrain) const
   return false;
 }
 
-double MovementLevel::StrokeFront(int leg, const DriveCommand& command,
+double MovementLevel::StrokeFront(int leg, double stroke,
                                   const TerrainState& terrain) const noexcept {
-  const double stroke = StrokeOf(leg, command);
   // The terrain level's biases move the body by b over its feet, so they stand at
   // reference - b. Walking forward with the body held back (b < 0: going down a step or a
   // slope), the stroke moves forward with the feet: on the bare reference, a shift back of more
@@ -301,7 +300,7 @@ bool MovementLevel::StartStep(int leg, const DriveCommand& command, const Postur
   const Vec3& p = feet.p_BF[leg];
   // to the front of the stroke (the back when walking backwards), and back to the reference
   // distance from the body
-  const Vec3 delta(StrokeFront(leg, command, terrain) - p.x(),
+  const Vec3 delta(StrokeFront(leg, stroke, terrain) - p.x(),
                    robot_.legs[leg].joint_count == 3 ? r.y() - p.y() : 0, 0.0);
   state.ring.Stepped(leg);
   if (delta.norm() < std::max(std::abs(stroke) / 4, kSmallestStep)) {

@@ -139,10 +139,9 @@ class MovementLevel {
   // nothing to step for, the tokens passed on without lifting. Returns true if it lifted.
   bool StartStep(int leg, const DriveCommand& command, const Posture& feet, MovementState& state,
                  TerrainState& terrain) const noexcept;
-  // Where a step of `leg` for `command` puts its foot along x in the body frame: the front of
-  // its stroke (the back when walking backwards).
-  double StrokeFront(int leg, const DriveCommand& command,
-                     const TerrainState& terrain) const noexcept;
+  // Where a step of `leg` with this stroke (StrokeOf) puts its foot along x in the body frame:
+  // the front of its stroke (the back when walking backwards).
+  double StrokeFront(int leg, double stroke, const TerrainState& terrain) const noexcept;
   // Whether a leg owed a lift back must wait for it: a neighbour is in the air.
   bool AwaitsNeighbours(int leg, const TerrainState& terrain) const noexcept;
 

@@ -20,6 +20,11 @@ double JointArmature(const RobotModel& robot, const JointModel& joint) {
 namespace {
 
 constexpr double kGravity = 9.81;
+// A leg released over higher ground is raised this much at a time until its links clear it (m),
+// at most this many times (2 m: more than any leg reaches).
+constexpr double kRaiseStep = 0.005;
+constexpr int kMaxRaiseSteps = 400;
+constexpr double kClearanceSpacing = 0.005;         // m between the link points checked
 constexpr double kAbyssFloor = -kCliffDepth - 0.5;  // catches whatever falls off the terrain
 constexpr double kSkirt = 50.0;       // m the ground goes on beyond the height field, every way
 constexpr double kSkirtStep = 0.005;  // m: edge heights this close share one skirt box
@@ -180,6 +185,28 @@ void WriteTerrain(std::ostringstream& x, const TerrainMap& terrain, const Hfield
   }
 }
 
+// How far every point of the leg's links, at most kClearanceSpacing apart, clears the ground
+// under it by more than kReleaseClearance (m; negative: too close or inside), for the body at
+// (x, y, z) turned by yaw (cosine c, sine s). The ground is taken as its highest within one
+// height-field cell, since MuJoCo interpolates the field between its samples.
+double LinkClearance(const LegModel& leg, const JointAngles& q, double x, double y, double z,
+                     double c, double s, double resolution, const TerrainMap& terrain) {
+  const auto ends = LinkEnds(leg, q);
+  double least = INFINITY;
+  for (int j = 0; j < leg.joint_count; ++j) {
+    const int points = 1 + static_cast<int>(std::ceil(leg.links[j].length / kClearanceSpacing));
+    for (int k = 0; k <= points; ++k) {
+      const Vec3 p = ends[j] + (ends[j + 1] - ends[j]) * (static_cast<double>(k) / points);
+      const double wx = x + c * p.x() - s * p.y(), wy = y + s * p.x() + c * p.y();
+      const TerrainMap::Bounds cell{wx - resolution, wx + resolution, wy - resolution,
+                                    wy + resolution};
+      least = std::min(
+          least, z + p.z() - leg.links[j].radius - kReleaseClearance - terrain.MaxHeight(cell));
+    }
+  }
+  return least;
+}
+
 }  // namespace
 
 HfieldLayout PlanHfield(const Scenario& scenario, const TerrainMap& terrain) {
@@ -225,18 +252,29 @@ Release PlanRelease(const RobotModel& robot, const Scenario& scenario, const Ter
   for (int i = 0; i < n; ++i) {
     const LegModel& leg = robot.legs[i];
     release.q[i] = leg.q_reference;
-    const double needed_z = ground[i] - release.body_z;  // body frame
-    if (needed_z <= leg.p_BF_reference.z()) continue;
-    Vec3 raised = leg.p_BF_reference;
-    raised.z() = needed_z;
-    const IkResult ik = leg.joint_count == 3 ? InverseKinematics(leg, raised)
-                                             : InverseKinematicsXZ(leg, raised, leg.q_reference);
-    if (ik.status == IkStatus::kOk) {
+    // (a leg on the median ground is at its reference but for rounding)
+    if (ground[i] - release.body_z <= leg.p_BF_reference.z() + 1e-9) continue;
+    // over higher ground: raised until every link clears it (not the foot alone: a 2-joint leg
+    // raised onto a box by its foot can swing its shin through the box's edge), kRaiseStep at a
+    // time; a leg that cannot be raised farther lifts the body instead
+    double lift = 0.0;
+    for (int attempt = 0; attempt < kMaxRaiseSteps; ++attempt) {
+      Vec3 raised = leg.p_BF_reference;
+      raised.z() = std::max(ground[i] - release.body_z + lift, leg.p_BF_reference.z());
+      const IkResult ik = leg.joint_count == 3 ? InverseKinematics(leg, raised)
+                                               : InverseKinematicsXZ(leg, raised, leg.q_reference);
       release.q[i] = ik.q;
-    } else {
-      // out of the leg's reach: lift the whole body instead
-      release.body_z += needed_z - ForwardKinematics(leg, ik.q).z();
-      release.q[i] = ik.q;
+      if (ik.status != IkStatus::kOk) {
+        // out of the leg's reach: lift the whole body instead
+        release.body_z += std::max(raised.z() - ForwardKinematics(leg, ik.q).z(), kRaiseStep);
+        lift = 0.0;
+        continue;
+      }
+      if (LinkClearance(leg, ik.q, scenario.start_x, scenario.start_y, release.body_z, c, s,
+                        scenario.physics.terrain_resolution, terrain) >= 0) {
+        break;
+      }
+      lift += kRaiseStep;
     }
   }
   return release;

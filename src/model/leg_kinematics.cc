@@ -78,6 +78,25 @@ Vec3 ForwardKinematics(const LegModel& leg, const JointAngles& q) {
   return LegToBody(leg, Vec3(p.r * std::cos(phi), p.r * std::sin(phi), p.h));
 }
 
+std::array<Vec3, kMaxJointsPerLeg + 1> LinkEnds(const LegModel& leg, const JointAngles& q) {
+  const double phi = Phi(leg, q);
+  const auto at = [&](const PlanePoint& p) {
+    return LegToBody(leg, Vec3(p.r * std::cos(phi), p.r * std::sin(phi), p.h));
+  };
+  std::array<Vec3, kMaxJointsPerLeg + 1> ends{};
+  ends[0] = leg.p_BM;
+  PlanePoint p{leg.links[0].length, 0.0};
+  ends[1] = at(p);
+  double cumulative = 0.0;
+  for (int j = 1; j < leg.joint_count; ++j) {
+    cumulative += Theta(leg, q, j);
+    p.r += leg.links[j].length * std::cos(cumulative);
+    p.h -= leg.links[j].length * std::sin(cumulative);
+    ends[j + 1] = at(p);
+  }
+  return ends;
+}
+
 Eigen::Matrix3d FootJacobian(const LegModel& leg, const JointAngles& q) {
   Eigen::Matrix3d J_L = Eigen::Matrix3d::Zero();
   const PlanePoint p = PlanarFoot(leg, q);

@@ -52,6 +52,23 @@ TEST_P(LegKinematics, ReferenceFootIsReachable) {
   }
 }
 
+// The links run from the mount to the foot, each as long as the robot file says.
+TEST_P(LegKinematics, LinkEndsRunFromTheMountToTheFootLinkByLink) {
+  std::mt19937 rng(3);
+  for (int i = 0; i < robot_.leg_count; ++i) {
+    const LegModel& leg = robot_.legs[i];
+    for (int sample = 0; sample < 50; ++sample) {
+      const JointAngles q = RandomAnglesNearReference(leg, 1.0, rng);
+      const auto ends = LinkEnds(leg, q);
+      EXPECT_LT((ends[0] - leg.p_BM).norm(), 1e-12) << leg.name;
+      EXPECT_LT((ends[leg.joint_count] - ForwardKinematics(leg, q)).norm(), 1e-12) << leg.name;
+      for (int j = 0; j < leg.joint_count; ++j) {
+        EXPECT_NEAR((ends[j + 1] - ends[j]).norm(), leg.links[j].length, 1e-12) << leg.name;
+      }
+    }
+  }
+}
+
 TEST_P(LegKinematics, JacobianMatchesFiniteDifferences) {
   std::mt19937 rng(5);
   const double h = 1e-6;

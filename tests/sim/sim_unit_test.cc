@@ -5,6 +5,7 @@
 #include <cmath>
 #include <utility>
 
+#include "shipped_scenario.h"
 #include "sim/mjcf_builder.h"
 #include "sim/run_metrics.h"
 #include "sim/sensor_model.h"
@@ -78,6 +79,33 @@ TEST(World, ReleasesTheRobotInItsReferencePostureAboveTheGround) {
     const mjtNum* foot = world.data()->site_xpos + 3 * world.leg(i).foot_site;
     EXPECT_GT(foot[2], 0.0);
     EXPECT_LT(foot[2], 0.03);
+  }
+}
+
+// Released over raised ground, no leg starts inside it: not the foot alone but every link
+// clears the terrain, so the first physics step does not throw the robot off (a 2-joint leg
+// raised onto a box by its foot alone swung its shin through the box's edge, and genghis2's
+// step-under-leg test passed because MuJoCo then flung the robot off the box).
+TEST(World, ReleasesEveryLegLinkClearOfRaisedGround) {
+  for (const char* name :
+       {"terrain-adaptation/step-under-leg-genghis2", "terrain-adaptation/step-under-leg-hexapod3",
+        "terrain-adaptation/uneven-genghis2", "terrain-adaptation/uneven-hexapod3",
+        "terrain-adaptation/box-push-genghis2", "experiments/rough-seed1-genghis2",
+        "experiments/rough-4cm-seed2-hexapod3"}) {
+    const Scenario scenario = LoadShippedScenario(name);
+    const RobotModel robot = LoadRobotFile(scenario.robot_file);
+    const World world(robot, scenario);
+    const mjData* d = world.data();
+    for (int c = 0; c < d->ncon; ++c) {
+      for (int i = 0; i < robot.leg_count; ++i) {
+        for (int j = 0; j < robot.legs[i].joint_count; ++j) {
+          const int geom = world.leg(i).geom[j];
+          EXPECT_FALSE(d->contact[c].geom1 == geom || d->contact[c].geom2 == geom)
+              << name << ": leg " << i + 1 << " link " << j << " starts "
+              << -d->contact[c].dist * 1000 << " mm into the ground";
+        }
+      }
+    }
   }
 }
 

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 
 #include "sim/run_metrics.h"
@@ -53,14 +54,33 @@ TEST_P(TerrainAdaptation, ReleasedOnUnevenGroundSettlesOnAllFeet) {
   ExpectSettledOnAllFeet(RunExperiment("uneven-" + GetParam()), 5.0);
 }
 
-// One leg on a 13 cm step, the others on flat ground: all feet in contact, body stable.
-// Known hole (eighth session, docs/walking-experiments.md): for genghis2 this passes only
-// because the release throws the robot off the step (its raised 2-joint leg's shin starts
-// inside the box's edge); released cleanly, genghis2 does not settle on 8 cm or more. And with
-// the box 2.5 cm beside its body, no posture of genghis2 has that foot on the box top and the
-// others on the floor (ninth session): the shin would cross the box's edge.
-TEST_P(TerrainAdaptation, OneLegOnAThirteenCentimetreStepSettlesOnAllFeet) {
-  ExpectSettledOnAllFeet(RunExperiment("step-under-leg-" + GetParam()), 15.0);
+// One leg on a 13 cm step, the others on flat ground: all feet in contact, body stable
+// (hexapod3; genghis2's 2-joint legs cannot, below).
+TEST(TerrainAdaptationHexapod3, OneLegOnAThirteenCentimetreStepSettlesOnAllFeet) {
+  ExpectSettledOnAllFeet(RunExperiment("step-under-leg-hexapod3"), 15.0);
+}
+
+// genghis2 with one leg on the 13 cm step (the paper's Genghis II: more than 12 cm). With the
+// box 2.5 cm beside the body no posture has that foot on the box top and the others on the
+// floor: a straight 2-joint leg clears the box's near edge only with its mount about as high as
+// the top, and the other legs then need 11 to 12.4 cm of their 10 (docs/walking-experiments.md,
+// "Ninth session"). What it does: the leg lands on the box top, the legs that cannot reach the
+// floor search, and the robot stays up on its legs. (Released by its foot alone, the leg's shin
+// started inside the box's edge and MuJoCo threw the robot off the box onto flat ground, where
+// it settled on all feet: this test's old form passed that way; see
+// World.ReleasesEveryLegLinkClearOfRaisedGround.)
+TEST(TerrainAdaptationGenghis2, OnAThirteenCentimetreStepUnderOneLegThatFootLandsOnTheBoxTop) {
+  const Outcome o = RunExperiment("step-under-leg-genghis2");
+  const Scenario scenario =
+      LoadScenarioFile(std::string(TERRAPOD_SOURCE_DIR) +
+                       "/scenarios/terrain-adaptation/step-under-leg-genghis2.yaml");
+  const TerrainFeature& box = scenario.terrain.at(0);
+  EXPECT_FALSE(o.result.metrics.fell);
+  EXPECT_GT(o.result.metrics.clearance_at_end, 0.02);
+  EXPECT_GT(o.leg1_foot.z(), box.height);
+  EXPECT_LT(std::abs(o.leg1_foot.x() - box.center.x()), box.size.x() / 2);
+  EXPECT_LT(std::abs(o.leg1_foot.y() - box.center.y()), box.size.y() / 2);
+  EXPECT_GE(o.result.metrics.foothold_searches[1] + o.result.metrics.foothold_searches[2], 1);
 }
 
 // One leg over a hole too deep to reach: the leg searches, and the robot stays up.

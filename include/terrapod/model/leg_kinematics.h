@@ -32,6 +32,10 @@ struct IkResult {
 // Foot position in the body frame for joint angles q.
 Vec3 ForwardKinematics(const LegModel& leg, const JointAngles& q);
 
+// Where the leg's links run for joint angles q, body frame: entry j is where link j starts (its
+// joint's axis; entry 0 the mount), entry joint_count the foot.
+std::array<Vec3, kMaxJointsPerLeg + 1> LinkEnds(const LegModel& leg, const JointAngles& q);
+
 // d p_BF / d q, a 3 x joint_count matrix (the unused columns of a 2-joint leg are zero).
 Eigen::Matrix3d FootJacobian(const LegModel& leg, const JointAngles& q);
 

@@ -185,23 +185,45 @@ void WriteTerrain(std::ostringstream& x, const TerrainMap& terrain, const Hfield
   }
 }
 
+// The highest the ground can be at (x, y) as MuJoCo sees it. Its height field is a surface of
+// triangles between the samples: within the sample cell holding (x, y), the higher of its two
+// triangulations (either diagonal). A soft patch's platform counts where it is (the field holds
+// the rigid ground under it); beyond the field, the terrain's highest within one cell.
+double HighestGroundNear(const HfieldLayout& hf, const TerrainMap& terrain, double x, double y) {
+  const auto& b = hf.bounds;
+  const double dx = (b.x_max - b.x_min) / (hf.cols - 1), dy = (b.y_max - b.y_min) / (hf.rows - 1);
+  const double u = (x - b.x_min) / dx, v = (y - b.y_min) / dy;
+  if (u < 0 || v < 0 || u > hf.cols - 1 || v > hf.rows - 1) {
+    return terrain.MaxHeight({x - dx, x + dx, y - dy, y + dy});
+  }
+  const int c = std::min(static_cast<int>(u), hf.cols - 2);
+  const int r = std::min(static_cast<int>(v), hf.rows - 2);
+  const double fu = u - c, fv = v - r;
+  const auto at = [&](int rr, int cc) {
+    return static_cast<double>(hf.heights[rr * hf.cols + cc]);
+  };
+  const double h00 = at(r, c), h10 = at(r, c + 1), h01 = at(r + 1, c), h11 = at(r + 1, c + 1);
+  const double along_00_11 = fu >= fv ? h00 + fu * (h10 - h00) + fv * (h11 - h10)
+                                      : h00 + fv * (h01 - h00) + fu * (h11 - h01);
+  const double along_10_01 = fu + fv <= 1 ? h00 + fu * (h10 - h00) + fv * (h01 - h00)
+                                          : h11 + (1 - fu) * (h01 - h11) + (1 - fv) * (h10 - h11);
+  return std::max({along_00_11, along_10_01, terrain.Height(x, y)});
+}
+
 // How far every point of the leg's links, at most kClearanceSpacing apart, clears the ground
 // under it by more than kReleaseClearance (m; negative: too close or inside), for the body at
-// (x, y, z) turned by yaw (cosine c, sine s). The ground is taken as its highest within one
-// height-field cell, since MuJoCo interpolates the field between its samples.
+// (x, y, z) turned by yaw (cosine c, sine s).
 double LinkClearance(const LegModel& leg, const JointAngles& q, double x, double y, double z,
-                     double c, double s, double resolution, const TerrainMap& terrain) {
+                     double c, double s, const HfieldLayout& hf, const TerrainMap& terrain) {
   const auto ends = LinkEnds(leg, q);
   double least = INFINITY;
   for (int j = 0; j < leg.joint_count; ++j) {
     const int points = 1 + static_cast<int>(std::ceil(leg.links[j].length / kClearanceSpacing));
     for (int k = 0; k <= points; ++k) {
       const Vec3 p = ends[j] + (ends[j + 1] - ends[j]) * (static_cast<double>(k) / points);
-      const double wx = x + c * p.x() - s * p.y(), wy = y + s * p.x() + c * p.y();
-      const TerrainMap::Bounds cell{wx - resolution, wx + resolution, wy - resolution,
-                                    wy + resolution};
-      least = std::min(
-          least, z + p.z() - leg.links[j].radius - kReleaseClearance - terrain.MaxHeight(cell));
+      const double ground =
+          HighestGroundNear(hf, terrain, x + c * p.x() - s * p.y(), y + s * p.x() + c * p.y());
+      least = std::min(least, z + p.z() - leg.links[j].radius - kReleaseClearance - ground);
     }
   }
   return least;
@@ -221,7 +243,8 @@ HfieldLayout PlanHfield(const Scenario& scenario, const TerrainMap& terrain) {
   return hf;
 }
 
-Release PlanRelease(const RobotModel& robot, const Scenario& scenario, const TerrainMap& terrain) {
+Release PlanRelease(const RobotModel& robot, const Scenario& scenario, const TerrainMap& terrain,
+                    const HfieldLayout& hfield) {
   const double c = std::cos(scenario.start_yaw), s = std::sin(scenario.start_yaw);
   std::array<double, kMaxLegs> ground{};  // under each reference foot, plus the foot's radius
   for (int i = 0; i < robot.leg_count; ++i) {
@@ -270,8 +293,8 @@ Release PlanRelease(const RobotModel& robot, const Scenario& scenario, const Ter
         lift = 0.0;
         continue;
       }
-      if (LinkClearance(leg, ik.q, scenario.start_x, scenario.start_y, release.body_z, c, s,
-                        scenario.physics.terrain_resolution, terrain) >= 0) {
+      if (LinkClearance(leg, ik.q, scenario.start_x, scenario.start_y, release.body_z, c, s, hfield,
+                        terrain) >= 0) {
         break;
       }
       lift += kRaiseStep;

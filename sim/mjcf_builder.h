@@ -45,7 +45,9 @@ struct Release {
   double body_z = 0.0;  // world frame, m
   std::array<JointAngles, kMaxLegs> q{};
 };
-Release PlanRelease(const RobotModel& robot, const Scenario& scenario, const TerrainMap& terrain);
+// `hfield`: the ground as MuJoCo will see it, for the raised legs' clearance.
+Release PlanRelease(const RobotModel& robot, const Scenario& scenario, const TerrainMap& terrain,
+                    const HfieldLayout& hfield);
 
 std::string BuildMjcf(const RobotModel& robot, const Scenario& scenario, const TerrainMap& terrain,
                       const HfieldLayout& hfield, const Release& release);

@@ -24,7 +24,7 @@ void KeepWarning(const char* message) { g_last_warning = message; }
 World::World(const RobotModel& robot, const Scenario& scenario)
     : robot_(robot), terrain_(scenario.terrain, scenario.seed) {
   hfield_ = PlanHfield(scenario, terrain_);
-  release_ = PlanRelease(robot_, scenario, terrain_);
+  release_ = PlanRelease(robot_, scenario, terrain_, hfield_);
   mjcf_ = BuildMjcf(robot_, scenario, terrain_, hfield_, release_);
 
   auto vfs = std::make_unique<mjVFS>();

@@ -58,6 +58,7 @@ constexpr Range kBalanceRate{.lo = 0.1, .hi = 100.0};  // 1/s
 constexpr Range kSupportFraction{.lo = 0, .hi = 1, .open_lo = true};
 constexpr Range kSearchStep{.lo = 0, .hi = 0.2, .open_lo = true};
 constexpr Range kExtremeDescent{.lo = 0, .hi = 0.2};
+constexpr Range kExtremeTilt{.lo = 0, .hi = 0.5};
 constexpr Range kCollisionLag{.lo = 0.002, .hi = 0.05};
 constexpr Range kSkipPatience{.lo = 0.1, .hi = 600};
 constexpr Range kTrialDepth{.lo = 0.01, .hi = 1};  // 1 m: no foothold is ever on trial
@@ -372,7 +373,7 @@ TerrainConfig ReadTerrainLevel(const YamlReader& map, TerrainConfig config) {
   map.ExpectKeys({"ground_accommodation", "foothold_search", "leg_collision_avoidance",
                   "slope_adaptation", "slope_mode", "obstacle_avoidance", "extreme_situations",
                   "support_fraction", "descent_speed", "search_step", "search_positions",
-                  "extreme_descent", "collision_lag", "paused_step_descent_speed",
+                  "extreme_descent", "extreme_tilt", "collision_lag", "paused_step_descent_speed",
                   "paused_step_descent_high_factor", "trial_depth", "deep_foothold_readings",
                   "skip_patience"});
   config.support_fraction =
@@ -388,6 +389,7 @@ TerrainConfig ReadTerrainLevel(const YamlReader& map, TerrainConfig config) {
       CheckedInt(map, "search_positions", 0, kMaxSearchPositions, config.search_positions);
   config.extreme_descent =
       Checked(map, "extreme_descent", kExtremeDescent, "m", config.extreme_descent);
+  config.extreme_tilt = Checked(map, "extreme_tilt", kExtremeTilt, "rad", config.extreme_tilt);
   config.collision_lag = Checked(map, "collision_lag", kCollisionLag, "m", config.collision_lag);
   config.trial_depth = Checked(map, "trial_depth", kTrialDepth, "m", config.trial_depth);
   config.skip_patience = Checked(map, "skip_patience", kSkipPatience, "s", config.skip_patience);

@@ -268,19 +268,21 @@ TEST(ScenarioFileRejects, APostureLevelOutOfRangeOrUnknown) {
 }
 
 TEST(ScenarioFile, TheTerrainLevelAndMovementNumbersAreRead) {
-  const Scenario s = Parse(kMinimal +
-                           "terrain_level: {support_fraction: 0.4, descent_speed: 0.1, "
-                           "search_step: 0.03, search_positions: 4, extreme_descent: 0, "
-                           "collision_lag: 0.01, paused_step_descent_speed: 0.06, "
-                           "paused_step_descent_high_factor: 1.5, trial_depth: 0.08, "
-                           "deep_foothold_readings: 5, skip_patience: 5}\n"
-                           "movement: {stroke: 0.08, turn_stroke: 0.03, step_height: 0.04, "
-                           "step_speed: 0.5, latch_support: false, hold_waiting_legs: true}\n");
+  const Scenario s =
+      Parse(kMinimal +
+            "terrain_level: {support_fraction: 0.4, descent_speed: 0.1, "
+            "search_step: 0.03, search_positions: 4, extreme_descent: 0, "
+            "extreme_tilt: 0.12, collision_lag: 0.01, paused_step_descent_speed: 0.06, "
+            "paused_step_descent_high_factor: 1.5, trial_depth: 0.08, "
+            "deep_foothold_readings: 5, skip_patience: 5}\n"
+            "movement: {stroke: 0.08, turn_stroke: 0.03, step_height: 0.04, "
+            "step_speed: 0.5, latch_support: false, hold_waiting_legs: true}\n");
   EXPECT_EQ(s.terrain_level.support_fraction, 0.4);
   EXPECT_EQ(s.terrain_level.descent_speed, 0.1);
   EXPECT_EQ(s.terrain_level.search_step, 0.03);
   EXPECT_EQ(s.terrain_level.search_positions, 4);
   EXPECT_EQ(s.terrain_level.extreme_descent, 0.0);
+  EXPECT_EQ(s.terrain_level.extreme_tilt, 0.12);
   EXPECT_EQ(s.terrain_level.collision_lag, 0.01);
   EXPECT_EQ(s.terrain_level.paused_step_descent_speed, 0.06);
   EXPECT_EQ(s.terrain_level.paused_step_descent_high_factor, 1.5);
@@ -353,6 +355,8 @@ TEST(ScenarioFileRejects, TerrainLevelAndMovementNumbersOutOfRange) {
       {"terrain_level: {search_positions: 65}", "terrain_level.search_positions"},
       {"terrain_level: {search_positions: 2.5}", "terrain_level.search_positions"},
       {"terrain_level: {extreme_descent: -0.01}", "terrain_level.extreme_descent"},
+      {"terrain_level: {extreme_tilt: 0.6}", "terrain_level.extreme_tilt"},
+      {"terrain_level: {extreme_tilt: -0.1}", "terrain_level.extreme_tilt"},
       {"terrain_level: {collision_lag: 0.001}", "terrain_level.collision_lag"},
       {"terrain_level: {collision_lag: 0.1}", "terrain_level.collision_lag"},
       {"terrain_level: {paused_step_descent_speed: 0}", "terrain_level.paused_step_descent_speed"},

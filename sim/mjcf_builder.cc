@@ -24,6 +24,7 @@ constexpr double kGravity = 9.81;
 // at most this many times (2 m: more than any leg reaches).
 constexpr double kRaiseStep = 0.005;
 constexpr int kMaxRaiseSteps = 400;
+constexpr double kLinkClearance = 0.005;            // m
 constexpr double kClearanceSpacing = 0.005;         // m between the link points checked
 constexpr double kAbyssFloor = -kCliffDepth - 0.5;  // catches whatever falls off the terrain
 constexpr double kSkirt = 50.0;       // m the ground goes on beyond the height field, every way
@@ -210,20 +211,24 @@ double HighestGroundNear(const HfieldLayout& hf, const TerrainMap& terrain, doub
   return std::max({along_00_11, along_10_01, terrain.Height(x, y)});
 }
 
-// How far every point of the leg's links, at most kClearanceSpacing apart, clears the ground
-// under it by more than kReleaseClearance (m; negative: too close or inside), for the body at
-// (x, y, z) turned by yaw (cosine c, sine s).
+// How far the points of the leg's links, at most kClearanceSpacing apart, clear the ground
+// under them by more than kLinkClearance (m; negative: too close or inside), for the body at
+// (x, y, z) turned by yaw (cosine c, sine s). The foot is not among them: it is placed
+// kReleaseClearance above the ground under the reference foot, as an unraised leg's is (held
+// to the ground's highest near it, a raised foot started up to 2 cm higher on uneven ground,
+// and genghis2 settled there later: 20 of 48 runs within 5 s against 24).
 double LinkClearance(const LegModel& leg, const JointAngles& q, double x, double y, double z,
                      double c, double s, const HfieldLayout& hf, const TerrainMap& terrain) {
   const auto ends = LinkEnds(leg, q);
   double least = INFINITY;
   for (int j = 0; j < leg.joint_count; ++j) {
     const int points = 1 + static_cast<int>(std::ceil(leg.links[j].length / kClearanceSpacing));
-    for (int k = 0; k <= points; ++k) {
+    const int last = j == leg.joint_count - 1 ? points - 1 : points;
+    for (int k = 0; k <= last; ++k) {
       const Vec3 p = ends[j] + (ends[j + 1] - ends[j]) * (static_cast<double>(k) / points);
       const double ground =
           HighestGroundNear(hf, terrain, x + c * p.x() - s * p.y(), y + s * p.x() + c * p.y());
-      least = std::min(least, z + p.z() - leg.links[j].radius - kReleaseClearance - ground);
+      least = std::min(least, z + p.z() - leg.links[j].radius - kLinkClearance - ground);
     }
   }
   return least;

@@ -8,10 +8,12 @@ terrain:
 commands:
   - {t: 0, speed: 1, turn: 0}
 goal: {x: 0.9}
-# the criteria of the 3-joint robots' ctest case (tests/sim/paper_experiments_test.cc), with
-# the goal, but for the left legs' skips the front left leg's, which genghis2 does not meet
-# yet (docs/walking-experiments.md)
+# the criteria of its ctest case (tests/sim/paper_experiments_test.cc,
+# Genghis2.ItsLeftLegsSkipOntoASevenCentimetreObstacleAndItReachesTheGoal), with the goal: every
+# left leg skips
 expect:
   fell: false
   rule1_commanded_violations: {equals: 0}
   skips.1: {at_least: 1}
+  skips.3: {at_least: 1}
+  skips.5: {at_least: 1}

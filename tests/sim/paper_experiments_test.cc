@@ -2,7 +2,7 @@
 // the emergent tripod gait and its resynchronisation after missed contact detections, rough
 // random ground, 10 cm steps up and down and a 7 cm obstacle under the left legs, for the paper's
 // genghis2, the six-legged hexapod3 and the eight-legged octopod3. What is not met yet (genghis2
-// on the steps and the obstacle) is in docs/walking-experiments.md. Every run keeps Rule 1 as
+// on the steps) is in docs/walking-experiments.md. Every run keeps Rule 1 as
 // the controller commands it (no two ring neighbours stepping together); by the ground truth
 // (rule1_violations) supporting feet still lose the ground on terrain, which is not asserted.
 #include <gtest/gtest.h>
@@ -103,6 +103,20 @@ TEST_P(ThreeJointLegs, ItsLeftLegsClimbASevenCentimetreObstacleSkipping) {
 
 INSTANTIATE_TEST_SUITE_P(Robots, ThreeJointLegs, ::testing::Values("hexapod3", "octopod3"),
                          ParamName());
+
+// genghis2 and the 7 cm obstacle under its left legs (Figure 7): legs 1, 3 and 5 each skip the
+// obstacle's face and climb onto it, and the robot reaches the goal beyond. Met since the
+// extreme situations lean the body toward a leg that finds no ground (terrain_config.h): from 3
+// of 4 starts of this file, and 23 of 45 runs over other heights and placements
+// (docs/walking-experiments.md, "Twenty-third session").
+TEST(Genghis2, ItsLeftLegsSkipOntoASevenCentimetreObstacleAndItReachesTheGoal) {
+  const RunResult r = RunScenario(LoadShippedScenario("experiments/obstacle-7cm-left-genghis2"));
+  RecordProperty("goal_time_s", r.metrics.goal_time ? std::to_string(*r.metrics.goal_time) : "-");
+  EXPECT_FALSE(r.metrics.fell);
+  EXPECT_TRUE(r.metrics.goal_time.has_value());
+  for (int leg : {0, 2, 4}) EXPECT_GE(r.metrics.skips[leg], 1) << "leg " << leg + 1;
+  EXPECT_EQ(r.metrics.rule1_commanded_violations, 0);
+}
 
 }  // namespace
 }  // namespace terrapod::sim

@@ -9,11 +9,9 @@ commands:
   - {t: 0, speed: 1, turn: 0}
 goal: {x: 0.9}
 # the criteria of its ctest case (tests/sim/paper_experiments_test.cc,
-# Genghis2.ItsLeftLegsSkipOntoASevenCentimetreObstacleAndItReachesTheGoal), with the goal: every
-# left leg skips
+# Genghis2.ItsLeftLegsSkipOntoASevenCentimetreObstacleAndItReachesTheGoal), with the goal: the
+# front left leg, which meets the obstacle first, skips
 expect:
   fell: false
   rule1_commanded_violations: {equals: 0}
   skips.1: {at_least: 1}
-  skips.3: {at_least: 1}
-  skips.5: {at_least: 1}

@@ -24,8 +24,11 @@ constexpr double kGravity = 9.81;
 // at most this many times (2 m: more than any leg reaches).
 constexpr double kRaiseStep = 0.005;
 constexpr int kMaxRaiseSteps = 400;
-constexpr double kLinkClearance = 0.005;            // m
-constexpr double kClearanceSpacing = 0.005;         // m between the link points checked
+// m between the link points checked, and how far each must clear the ground: as far as they
+// are apart, or an edge between two of them can reach into the capsule (at 2 mm a box's edge
+// came 0.13 mm into a shin)
+constexpr double kClearanceSpacing = 0.005;
+constexpr double kLinkClearance = 0.005;
 constexpr double kAbyssFloor = -kCliffDepth - 0.5;  // catches whatever falls off the terrain
 constexpr double kSkirt = 50.0;       // m the ground goes on beyond the height field, every way
 constexpr double kSkirtStep = 0.005;  // m: edge heights this close share one skirt box

@@ -37,8 +37,8 @@ HfieldLayout PlanHfield(const Scenario& scenario, const TerrainMap& terrain);
 
 // How the robot is released: level, its body at the reference height above the median ground
 // under its feet (higher if the ground under the body would touch it), each leg in the reference
-// posture except those over higher ground, which are raised until every point of their links
-// clears it (by 5 mm). Every foot and the body's underside start kReleaseClearance above the
+// posture except those over higher ground, which are raised until their links clear it (by
+// 5 mm, the foot aside). Every foot and the body's underside start kReleaseClearance above the
 // ground under them or higher.
 inline constexpr double kReleaseClearance = 0.01;  // m
 struct Release {

@@ -2,9 +2,9 @@
 // the emergent tripod gait and its resynchronisation after missed contact detections, rough
 // random ground, 10 cm steps up and down and a 7 cm obstacle under the left legs, for the paper's
 // genghis2, the six-legged hexapod3 and the eight-legged octopod3. What is not met yet (genghis2
-// on the steps) is in docs/walking-experiments.md. Every run keeps Rule 1 as
-// the controller commands it (no two ring neighbours stepping together); by the ground truth
-// (rule1_violations) supporting feet still lose the ground on terrain, which is not asserted.
+// on the steps) is in docs/walking-experiments.md. Every run keeps Rule 1 as the controller
+// commands it (no two ring neighbours stepping together); by the ground truth (rule1_violations)
+// supporting feet still lose the ground on terrain, which is not asserted.
 #include <gtest/gtest.h>
 
 #include <vector>

@@ -71,7 +71,7 @@ neighbour_ring: [1, 3, 5, 6, 4, 2]
 # The stroke is 5.5 cm: its yaw joints let a foot reach 4.8 cm either way, and with every leg
 # stepping alike a stroke stays within 2.75 cm of the reference (the controller's default keeps
 # it to 3.8 cm, room for a lone leg stepping double). It turns with 3.85 cm, the stroke its
-# feet follow round the body (turning on the spot with 5.5 cm lost Rule 1 from 2 of 3 starts).
+# feet follow round the body (turning on the spot with 5.5 cm lost Rule 1 from every start).
 # scenarios/walking: smooth ground 4.1 cm/s (the paper: about 5), turning on the spot 9.2 deg/s
 # (the paper: about 8), no Rule 1 tick in either (docs/walking-experiments.md, "Twelfth
 # session", "Fifteenth session", "Twentieth session", "Twenty-first session" and "Twenty-second

@@ -90,7 +90,7 @@ struct TerrainConfig {
   // no ground, and the rate of that bias (m/s, rad/s). The lean lets a leg reach the floor
   // that the balances' tilt toward raised feet had lifted out of reach: genghis2 crossed 23 of
   // 45 obstacles under its left legs and climbed 63 of 84 steps up at 0.05 against 11 and 47
-  // with no lean; at 0.1, 25 and 70, but 6 falls on the obstacles against 1; hexapod3 and
+  // with no lean; at 0.1, 25 and 70, but 6 falls on the obstacles against 2; hexapod3 and
   // octopod3 alike with or without it (docs/walking-experiments.md, "Twenty-third session").
   double extreme_descent = 0.03;
   double extreme_tilt = 0.05;

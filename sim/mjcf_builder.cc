@@ -177,9 +177,11 @@ void WriteTerrain(std::ostringstream& x, const TerrainMap& terrain, const Hfield
     x << "    <body name=\"soft" << k << "\" pos=\""
       << Vec(patch.center.x(), patch.center.y(), patch.surface_height - kSoftPlatformThickness / 2)
       << "\">\n";
+    // the spring's rest above the surface by the platform's own weight, so that unloaded it
+    // stays level with the ground around it
     x << "      <joint name=\"soft" << k << "_slide\" type=\"slide\" axis=\"0 0 1\" range=\""
-      << Num(-patch.sink) << " 0\" stiffness=\"" << Num(stiffness)
-      << "\" springref=\"0\" damping=\""
+      << Num(-patch.sink) << " 0\" stiffness=\"" << Num(stiffness) << "\" springref=\""
+      << Num(mass * kGravity / stiffness) << "\" damping=\""
       << Num(2 * std::sqrt(stiffness * (mass + robot.TotalMass() / robot.leg_count))) << "\"/>\n";
     x << "      <geom type=\"box\" size=\""
       << Vec(patch.size.x() / 2, patch.size.y() / 2, kSoftPlatformThickness / 2) << "\" mass=\""

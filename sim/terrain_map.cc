@@ -77,8 +77,25 @@ TerrainMap::TerrainMap(const std::vector<TerrainFeature>& features, std::uint64_
     rough_.push_back(std::move(r));
   }
   for (const TerrainFeature& f : features) {
-    if (f.type == Type::kSoft) {
-      soft_patches_.push_back({f.center, f.size, f.sink, Height(f.center.x(), f.center.y())});
+    if (f.type != Type::kSoft) continue;
+    const double surface = Height(f.center.x(), f.center.y());
+    if (!(f.tile > 0)) {
+      soft_patches_.push_back({f.center, f.size, f.sink, surface});
+      continue;
+    }
+    // edge to edge (the platforms do not collide with one another), the last row and column cut
+    // to the rectangle
+    const Eigen::Vector2d grid = SoftTileGrid(f);
+    if (grid.prod() > kMaxSoftTiles)
+      Fail(f, "more than " + std::to_string(kMaxSoftTiles) + " tiles");
+    const Eigen::Vector2d corner = f.center - f.size / 2;
+    for (int i = 0; i < grid.x(); ++i) {
+      for (int j = 0; j < grid.y(); ++j) {
+        const Eigen::Vector2d lo = corner + f.tile * Eigen::Vector2d(i, j);
+        const Eigen::Vector2d hi =
+            (lo + Eigen::Vector2d::Constant(f.tile)).cwiseMin(corner + f.size);
+        soft_patches_.push_back({(lo + hi) / 2, hi - lo, f.sink, surface});
+      }
     }
   }
 }
@@ -139,8 +156,10 @@ double TerrainMap::Height(double x, double y) const {
 double TerrainMap::RigidHeight(double x, double y) const {
   if (BeyondCliff(x)) return -kCliffDepth;
   double pit = 0.0;
-  for (const SoftPatch& p : soft_patches_) {
-    if (InRect(p.center, p.size, x, y)) pit = std::max(pit, p.sink + kSoftPlatformThickness);
+  for (const TerrainFeature& f : features_) {
+    if (f.type == Type::kSoft && InRect(f.center, f.size, x, y)) {
+      pit = std::max(pit, f.sink + kSoftPlatformThickness);
+    }
   }
   return Surface(x, y) - pit;
 }

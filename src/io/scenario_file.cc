@@ -54,6 +54,7 @@ constexpr Range kCell{.lo = 0.005, .hi = 1};
 constexpr Range kRise{.lo = -0.5, .hi = 0.5, .nonzero = true};
 constexpr Range kRun{.lo = 0, .hi = 2, .open_lo = true};
 constexpr Range kSink{.lo = 0, .hi = 0.5, .open_lo = true};
+constexpr Range kTile{.lo = 0.01, .hi = 10};
 constexpr Range kBalanceRate{.lo = 0.1, .hi = 100.0};  // 1/s
 constexpr Range kSupportFraction{.lo = 0, .hi = 1, .open_lo = true};
 constexpr Range kSearchStep{.lo = 0, .hi = 0.2, .open_lo = true};
@@ -203,10 +204,17 @@ TerrainFeature ReadFeature(const YamlReader& entry) {
       break;
     }
     case Type::kSoft:
-      entry.ExpectKeys({"type", "center", "size", "sink"});
+      entry.ExpectKeys({"type", "center", "size", "sink", "tile"});
       f.center = entry["center"].AsVec2();
       f.size = Size(entry["size"]);
       f.sink = Checked(entry["sink"], kSink, "m");
+      if (entry["tile"].present()) {
+        f.tile = Checked(entry["tile"], kTile, "m");
+        if (SoftTileGrid(f).prod() > kMaxSoftTiles) {
+          entry["tile"].Fail("a tile cutting the patch into at most " +
+                             std::to_string(kMaxSoftTiles) + " tiles");
+        }
+      }
       break;
   }
   return f;

@@ -41,7 +41,7 @@ terrain:
   - {type: slope, x: 2.5, length: 1.0, angle_deg: -20}
   - {type: rough, x: [0.5, 1.5], y: [-1, 1], amplitude: 0.02, cell: 0.05}
   - {type: stairs, x: 3.5, count: 4, rise: -0.05, run: 0.2}
-  - {type: soft, center: [0.3, 0], size: [1, 2], sink: 0.02}
+  - {type: soft, center: [0.3, 0], size: [1, 2], sink: 0.02, tile: 0.25}
   - type: flat
 commands:
   - {t: 2, speed: 1, turn: 0}
@@ -160,6 +160,7 @@ TEST(ScenarioFile, TheExampleLoadsWithEveryField) {
   EXPECT_EQ(t[9].center, Eigen::Vector2d(0.3, 0));
   EXPECT_EQ(t[9].size, Eigen::Vector2d(1, 2));
   EXPECT_EQ(t[9].sink, 0.02);
+  EXPECT_EQ(t[9].tile, 0.25);
 
   // the first command is at t = 2, so a stop at t = 0 comes before it
   ASSERT_EQ(s.commands.size(), 3u);
@@ -641,6 +642,9 @@ TEST(ScenarioFileRejects, OutOfRange) {
       {"rise: -0.05", "rise: 0.6", 16, "terrain[8].rise"},
       {"run: 0.2", "run: 0", 16, "terrain[8].run"},
       {"sink: 0.02", "sink: 0.51", 17, "terrain[9].sink"},
+      {"tile: 0.25", "tile: 0.001", 17, "terrain[9].tile"},
+      {"tile: 0.25", "tile: -1", 17, "terrain[9].tile"},
+      {"tile: 0.25", "tile: 0.015", 17, "terrain[9].tile"},  // 67 x 134 tiles
       {"timestep: 0.002", "timestep: 0.00005", 25, "physics.timestep"},
       {"timestep: 0.002", "timestep: 0.02", 25, "physics.timestep"},
       {"control_period: 0.02", "control_period: 0.2", 26, "physics.control_period"},

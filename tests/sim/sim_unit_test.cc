@@ -2,8 +2,11 @@
 // the metrics' geometry.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <string>
 #include <utility>
+#include <vector>
 
 #include "shipped_scenario.h"
 #include "sim/mjcf_builder.h"
@@ -106,6 +109,54 @@ TEST(World, ReleasesEveryLegLinkClearOfRaisedGround) {
         }
       }
     }
+  }
+}
+
+// Soft ground made of tiles (a bog): the robot standing on it, the tiles under each foot sink
+// under that foot's load, a good part of `sink` (a foot's share of the weight takes a tile all
+// the way), and the tiles away from the feet stay level with the ground (they do not sag under
+// their own weight either).
+TEST(World, TilesOfSoftGroundSinkOnlyUnderTheFeet) {
+  const RobotModel robot = LoadRobotFile(ResolveRobotPath("hexapod3"));
+  Scenario scenario = FlatScenario("hexapod3");
+  TerrainFeature bog;
+  bog.type = TerrainFeature::Type::kSoft;
+  bog.center = Eigen::Vector2d(0, 0);
+  bog.size = Eigen::Vector2d(0.8, 0.8);
+  bog.sink = 0.03;
+  bog.tile = 0.04;
+  scenario.terrain = {bog};
+  World world(robot, scenario);
+  ServoModel servos(world);
+  for (int s = 0; s < 1500; ++s) {  // land and settle
+    servos.Slew(world);
+    world.Step();
+  }
+  const mjModel* m = world.model();
+  const mjData* d = world.data();
+  const auto& tiles = world.terrain().soft_patches();
+  ASSERT_EQ(tiles.size(), 400u);
+  constexpr double kNear = 0.02;                      // m: a foot's radius and more
+  std::vector<double> deepest(robot.leg_count, 0.0);  // per foot, of the tiles it stands on
+  for (int k = 0; k < static_cast<int>(tiles.size()); ++k) {
+    const std::string name = "soft" + std::to_string(k) + "_slide";
+    const int joint = mj_name2id(m, mjOBJ_JOINT, name.c_str());
+    ASSERT_GE(joint, 0) << name;
+    const double depth = -d->qpos[m->jnt_qposadr[joint]];
+    bool near_a_foot = false;
+    for (int i = 0; i < robot.leg_count; ++i) {
+      const mjtNum* f = d->site_xpos + 3 * world.leg(i).foot_site;
+      // how far the foot is outside the tile (0 on it)
+      const Eigen::Vector2d out =
+          ((Eigen::Vector2d(f[0], f[1]) - tiles[k].center).cwiseAbs() - tiles[k].size / 2)
+              .cwiseMax(0.0);
+      if (out.norm() < kNear) near_a_foot = true;
+      if (out.norm() == 0.0) deepest[i] = std::max(deepest[i], depth);
+    }
+    if (!near_a_foot) EXPECT_LT(depth, 0.001) << name;
+  }
+  for (int i = 0; i < robot.leg_count; ++i) {
+    EXPECT_GT(deepest[i], 0.3 * bog.sink) << "the tile under foot " << i + 1;
   }
 }
 

@@ -255,6 +255,37 @@ TEST(TerrainMap, SoftPatchIsLevelAtRestAndLowersTheRigidGround) {
   EXPECT_NEAR(patch.surface_height, 0.1, kEps);
 }
 
+// A bog: the rectangle cut into square tiles edge to edge, each a platform of its own (the last
+// row and column cut to the rectangle); the rigid ground lies sink below all of it, the lines
+// between tiles included.
+TEST(TerrainMap, SoftPatchOfTilesIsCutIntoSquaresThatCoverIt) {
+  TerrainFeature bog = Soft(1, 2, -0.5, 0.5, 0.08);
+  bog.tile = 0.3;
+  const TerrainMap map({Step(0.5, 0.1), bog}, 1);
+  const auto& tiles = map.soft_patches();
+  ASSERT_EQ(tiles.size(), 16u);  // 0.3, 0.3, 0.3 and 0.1 each way
+  double area = 0.0;
+  for (const TerrainMap::SoftPatch& tile : tiles) {
+    EXPECT_LE(tile.size.x(), 0.3 + kEps);
+    EXPECT_LE(tile.size.y(), 0.3 + kEps);
+    EXPECT_GE(tile.center.x() - tile.size.x() / 2, 1 - kEps);
+    EXPECT_LE(tile.center.x() + tile.size.x() / 2, 2 + kEps);
+    EXPECT_GE(tile.center.y() - tile.size.y() / 2, -0.5 - kEps);
+    EXPECT_LE(tile.center.y() + tile.size.y() / 2, 0.5 + kEps);
+    EXPECT_EQ(tile.sink, 0.08);
+    EXPECT_NEAR(tile.surface_height, 0.1, kEps);
+    area += tile.size.prod();
+  }
+  EXPECT_NEAR(area, 1.0, 1e-9);  // edge to edge, no overlap (with the bounds above)
+  EXPECT_NEAR(tiles.back().size.x(), 0.1, kEps);  // the corner tile, cut both ways
+  EXPECT_NEAR(tiles.back().size.y(), 0.1, kEps);
+  EXPECT_NEAR(map.RigidHeight(1.3, 0.1), 0.1 - 0.08 - kSoftPlatformThickness, kEps);  // a line
+  EXPECT_NEAR(map.RigidHeight(1.45, 0.05), 0.1 - 0.08 - kSoftPlatformThickness, kEps);
+
+  bog.tile = 0.01;  // 100 x 100
+  EXPECT_THROW(TerrainMap({bog}, 1), std::invalid_argument);
+}
+
 TEST(TerrainMap, RejectsFeaturesWithoutAFiniteGrid) {
   EXPECT_THROW(TerrainMap({Rough(0, 1, 0.05, 0)}, 1), std::invalid_argument);
   EXPECT_THROW(TerrainMap({Rough(0, 1e4, 0.05, 0.001)}, 1), std::invalid_argument);

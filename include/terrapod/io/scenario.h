@@ -52,7 +52,19 @@ struct TerrainFeature {
   double rise = 0.0;  // stairs: height of one step, m (negative goes down)
   double run = 0.0;   // stairs: depth of one step, m
   double sink = 0.0;  // soft: how far the ground gives way under load, m
+  // soft: the side of the square tiles the patch is made of, each giving way under its own load
+  // (mud, a bog); 0: one sprung platform under the whole rectangle (a mattress), m
+  double tile = 0.0;
 };
+
+// The most tiles a soft feature may be cut into: each is a body of the simulation.
+inline constexpr int kMaxSoftTiles = 4096;
+
+// How many tiles a soft feature with a tile size is cut into along x and along y (a side within
+// a nanometre of a whole number of tiles gets no sliver of one more).
+inline Eigen::Vector2d SoftTileGrid(const TerrainFeature& f) {
+  return ((f.size / f.tile).array() - 1e-9).ceil().matrix();
+}
 
 struct ScenarioCommand {
   double t = 0.0;      // s, from when this command holds

@@ -86,8 +86,9 @@ TerrainMap::TerrainMap(const std::vector<TerrainFeature>& features, std::uint64_
     // edge to edge (the platforms do not collide with one another), the last row and column cut
     // to the rectangle
     const Eigen::Vector2d grid = SoftTileGrid(f);
-    if (grid.prod() > kMaxSoftTiles)
+    if (grid.prod() > kMaxSoftTiles) {
       Fail(f, "more than " + std::to_string(kMaxSoftTiles) + " tiles");
+    }
     const Eigen::Vector2d corner = f.center - f.size / 2;
     for (int i = 0; i < grid.x(); ++i) {
       for (int j = 0; j < grid.y(); ++j) {

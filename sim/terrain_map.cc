@@ -12,8 +12,6 @@ namespace {
 
 using Type = TerrainFeature::Type;
 
-constexpr double kMaxRoughCells = 1e7;
-
 // SplitMix64's finaliser: a well-spread 64-bit mix.
 std::uint64_t Mix(std::uint64_t z) {
   z += 0x9e3779b97f4a7c15ULL;
@@ -66,11 +64,10 @@ TerrainMap::TerrainMap(const std::vector<TerrainFeature>& features, std::uint64_
       r.y0 = f.y_range->x();
       r.y1 = f.y_range->y();
     }
-    const double nx = std::max(0.0, std::ceil((r.x1 - r.x0) / r.cell));
-    const double ny = std::max(0.0, std::ceil((r.y1 - r.y0) / r.cell));
-    if (nx * ny > kMaxRoughCells) Fail(f, "more than 10^7 cells");
-    r.nx = static_cast<int>(nx);
-    r.ny = static_cast<int>(ny);
+    const Eigen::Vector2d grid = RoughCellGrid(f);
+    if (grid.prod() > kMaxRoughCells) Fail(f, "more than 10^7 cells");
+    r.nx = static_cast<int>(grid.x());
+    r.ny = static_cast<int>(grid.y());
     std::mt19937_64 rng(Mix(seed ^ Mix(index)));
     r.heights.resize(static_cast<std::size_t>(r.nx) * r.ny);
     for (double& h : r.heights) h = f.amplitude * (2 * ((rng() >> 11) * 0x1.0p-53) - 1);

@@ -22,9 +22,6 @@ namespace terrapod::sim {
 inline constexpr double kWallThickness = 0.05;          // m, extent of a wall in x
 inline constexpr double kCliffDepth = 1.0;              // m, the ground beyond a cliff is at -this
 inline constexpr double kSoftPlatformThickness = 0.02;  // m, the sprung platform of a soft patch
-// A rough feature without a y range is rough for |y| < this, its cells aligned to y = -this, and
-// flat beyond: far wider than any simulated world, and it keeps the grid of random cells finite.
-inline constexpr double kRoughHalfWidth = 10.0;  // m
 
 class TerrainMap {
  public:

@@ -190,6 +190,10 @@ TerrainFeature ReadFeature(const YamlReader& entry) {
       if (entry["y"].present()) f.y_range = Interval(entry["y"]);
       f.amplitude = Checked(entry["amplitude"], kAmplitude, "m");
       f.cell = Checked(entry["cell"], kCell, "m");
+      if (RoughCellGrid(f).prod() > kMaxRoughCells) {
+        entry["cell"].Fail("a cell giving at most 10^7 cells over the x and y ranges (without y, " +
+                           std::to_string(static_cast<int>(2 * kRoughHalfWidth)) + " m wide)");
+      }
       break;
     case Type::kStairs: {
       entry.ExpectKeys({"type", "x", "count", "rise", "run"});

@@ -653,6 +653,14 @@ TEST(ScenarioFileRejects, OutOfRange) {
       {"contact_dampratio: 0.7", "contact_dampratio: 11", 29, "physics.contact_dampratio"},
       {"terrain_resolution: 0.005", "terrain_resolution: 0.001", 30, "physics.terrain_resolution"},
   });
+  // rough ground of more than 10^7 cells: 4000 x 4000 over 20 m, the whole width without a y
+  // range
+  EXPECT_TRUE(RejectsAt(
+      kMinimal + "terrain:\n  - {type: rough, x: [0, 20], amplitude: 0.02, cell: 0.005}\n", 4,
+      "terrain[0].cell"));
+  EXPECT_EQ(RejectionOf(kMinimal +
+                        "terrain:\n  - {type: rough, x: [0, 12], amplitude: 0.02, cell: 0.005}\n"),
+            "");  // 2400 x 4000
   const std::string message = RejectionOf(Replaced(kExample, "duration: 90", "duration: 0"));
   EXPECT_NE(message.find("expected a number in (0, 3600] (s), got 0"), std::string::npos)
       << message;

@@ -5,6 +5,8 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -56,6 +58,20 @@ struct TerrainFeature {
   // (mud, a bog); 0: one sprung platform under the whole rectangle (a mattress), m
   double tile = 0.0;
 };
+
+// A rough feature without a y range is rough for |y| < this, its cells aligned to y = -this, and
+// flat beyond: far wider than any simulated world, and it keeps the grid of random cells finite.
+inline constexpr double kRoughHalfWidth = 10.0;  // m
+// The most cells a rough feature may have: each is a random height held in memory.
+inline constexpr double kMaxRoughCells = 1e7;
+
+// How many cells a rough feature has along x and along y.
+inline Eigen::Vector2d RoughCellGrid(const TerrainFeature& f) {
+  const double y0 = f.y_range ? f.y_range->x() : -kRoughHalfWidth;
+  const double y1 = f.y_range ? f.y_range->y() : kRoughHalfWidth;
+  return Eigen::Vector2d(std::max(0.0, std::ceil((f.x_range.y() - f.x_range.x()) / f.cell)),
+                         std::max(0.0, std::ceil((y1 - y0) / f.cell)));
+}
 
 // The most tiles a soft feature may be cut into: each is a body of the simulation.
 inline constexpr int kMaxSoftTiles = 4096;

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <sstream>
 
+#include "terrapod/io/input_error.h"
 #include "terrapod/model/leg_kinematics.h"
 #include "terrapod/model/range_sensors.h"
 #include "terrapod/size_scaling.h"
@@ -241,13 +242,28 @@ double LinkClearance(const LegModel& leg, const JointAngles& q, double x, double
 
 }  // namespace
 
+// Samples of the height field at most: 100 MB of them, and MuJoCo keeps its own copy.
+constexpr double kMaxHeightFieldSamples = 2.5e7;
+
 HfieldLayout PlanHfield(const Scenario& scenario, const TerrainMap& terrain) {
   HfieldLayout hf;
   std::optional<double> goal_x, goal_y;
   if (scenario.goal.kind == Goal::Kind::kX) goal_x = scenario.goal.value;
   if (scenario.goal.kind == Goal::Kind::kY) goal_y = scenario.goal.value;
   hf.bounds = terrain.Extent(scenario.start_x, scenario.start_y, goal_x, goal_y, 1.5);
-  terrain.Sample(hf.bounds, scenario.physics.terrain_resolution, hf.heights, hf.rows, hf.cols);
+  // a world too large for its height field to be held in memory (a feature, start or goal far
+  // away) is the scenario's fault: said so, not left to fail an allocation
+  const double resolution = scenario.physics.terrain_resolution;
+  const double width = hf.bounds.x_max - hf.bounds.x_min, depth = hf.bounds.y_max - hf.bounds.y_min;
+  if (!((std::ceil(width / resolution) + 1) * (std::ceil(depth / resolution) + 1) <=
+        kMaxHeightFieldSamples)) {
+    throw InputError(scenario.file.empty() ? "scenario" : scenario.file, "terrain",
+                     "its features, start and goal within a height field of at most 2.5e7 samples "
+                     "at terrain_resolution " +
+                         FormatNumber(resolution) + " m (100 m by 100 m at 2 cm)",
+                     "a world " + FormatNumber(width) + " m by " + FormatNumber(depth) + " m");
+  }
+  terrain.Sample(hf.bounds, resolution, hf.heights, hf.rows, hf.cols);
   hf.z_base = std::min(terrain.MinHeight(hf.bounds), -0.05);
   hf.z_range = std::max(terrain.MaxHeight(hf.bounds) - hf.z_base, 0.01);
   return hf;

@@ -14,6 +14,7 @@
 #include "sim/sensor_model.h"
 #include "sim/servo_model.h"
 #include "sim/world.h"
+#include "terrapod/io/input_error.h"
 #include "terrapod/io/robot_file.h"
 #include "terrapod/terrain/foot_support.h"
 
@@ -158,6 +159,33 @@ TEST(World, TilesOfSoftGroundSinkOnlyUnderTheFeet) {
   for (int i = 0; i < robot.leg_count; ++i) {
     EXPECT_GT(deepest[i], 0.3 * bog.sink) << "the tile under foot " << i + 1;
   }
+}
+
+// A world too large for its height field (here a hole 10 km away) is an input error naming the
+// scenario's terrain, not a failed allocation; 60 m by 60 m at 2 cm is still built.
+TEST(World, AWorldTooLargeForItsHeightFieldIsAnInputError) {
+  const RobotModel robot = LoadRobotFile(ResolveRobotPath("genghis2"));
+  Scenario scenario = FlatScenario("genghis2");
+  scenario.file = "far.yaml";
+  TerrainFeature hole;
+  hole.type = TerrainFeature::Type::kHole;
+  hole.center = Eigen::Vector2d(1e4, 0);
+  hole.size = Eigen::Vector2d(0.1, 0.1);
+  hole.depth = 0.05;
+  scenario.terrain = {hole};
+  try {
+    World world(robot, scenario);
+    ADD_FAILURE() << "built a world 10 km long";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("far.yaml: terrain: expected ", 0), 0u) << e.what();
+  }
+  TerrainFeature box;
+  box.type = TerrainFeature::Type::kBox;
+  box.center = Eigen::Vector2d(0, 0);
+  box.size = Eigen::Vector2d(60, 60);
+  box.height = 0.01;
+  scenario.terrain = {box};
+  EXPECT_NO_THROW(World(robot, scenario));
 }
 
 // Commanded Rule 1: a tick counts when two ring neighbours are both in the air for a step,

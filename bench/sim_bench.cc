@@ -1,7 +1,11 @@
 // The closed loop in the simulator (sensors, controller with posture and terrain levels, servos
 // and physics) for genghis2 on rough terrain, against bare mj_step on the same model. Targets: at
 // least 50 times real time on one core, and the controller under 5% of the time of a physics step.
+// Also bare mj_step with the robot on a bog of 400 soft tiles (each a body with a slide joint),
+// what tiled soft ground costs.
 #include <benchmark/benchmark.h>
+
+#include <utility>
 
 #include "sim/scenario_runner.h"
 #include "sim/sensor_model.h"
@@ -20,15 +24,28 @@ Scenario RoughScenario() {
   return s;
 }
 
+// genghis2 standing on a bog: soft ground in 5 cm tiles over 1 m by 1 m, 400 of them
+Scenario BogScenario() {
+  Scenario s = RoughScenario();
+  TerrainFeature bog;
+  bog.type = TerrainFeature::Type::kSoft;
+  bog.center = Eigen::Vector2d(0, 0);
+  bog.size = Eigen::Vector2d(1.0, 1.0);
+  bog.sink = 0.02;
+  bog.tile = 0.05;
+  s.terrain = {bog};
+  return s;
+}
+
 // The robot landed and settled, so each iteration measures steady work.
 struct SettledWorld {
-  Scenario scenario = RoughScenario();
+  explicit SettledWorld(Scenario s = RoughScenario()) : scenario(std::move(s)) {
+    for (int k = 0; k < 1000; ++k) world.Step();
+  }
+  Scenario scenario;
   RobotModel robot = LoadRobotFile(scenario.robot_file);
   World world{robot, scenario};
   ServoModel servos{world};
-  SettledWorld() {
-    for (int s = 0; s < 1000; ++s) world.Step();
-  }
 };
 
 void BM_BareMjStep(benchmark::State& state) {
@@ -38,6 +55,14 @@ void BM_BareMjStep(benchmark::State& state) {
       state.iterations() * w.world.model()->opt.timestep, benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_BareMjStep);
+
+void BM_BareMjStepOnABog(benchmark::State& state) {
+  SettledWorld w(BogScenario());
+  for (auto _ : state) mj_step(w.world.model(), w.world.data());
+  state.counters["sim_s_per_s"] = benchmark::Counter(
+      state.iterations() * w.world.model()->opt.timestep, benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_BareMjStepOnABog);
 
 // One control tick: read the sensors, run the controller, slew the servos, step the physics.
 void BM_ClosedLoopTick(benchmark::State& state) {

@@ -92,6 +92,16 @@ std::vector<std::string> WriteScenarioSweep(const std::string& scenario_file,
   if (!robot.empty() && fs::is_regular_file(robot_path, error)) {
     root["robot"] = fs::absolute(robot_path).lexically_normal().string();
   }
+  // a cross product past this is a slip of the command line (it would write files by the
+  // hundred thousand), not a sweep anyone would bench
+  double combinations = 1;
+  for (const SweepAxis& axis : axes) combinations *= static_cast<double>(axis.values.size());
+  if (combinations > kMaxSweepVariants) {
+    throw InputError("command line", "--set",
+                     "at most " + std::to_string(kMaxSweepVariants) + " combinations in all",
+                     FormatNumber(combinations));
+  }
+
   fs::create_directories(out_dir, error);
   if (error) throw InputError(out_dir, "", "a folder that can be written", error.message());
 

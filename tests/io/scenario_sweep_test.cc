@@ -90,6 +90,24 @@ TEST(ScenarioSweep, AValueTheScenarioRefusesNamesTheVariantAndLeavesNoFile) {
   EXPECT_FALSE(fs::exists(dir + "/sweep-range_terrain.0.depth--1.yaml"));
 }
 
+// 200 x 200 combinations: refused before a file is written
+TEST(ScenarioSweep, ACrossProductOfMoreThanTenThousandIsRefused) {
+  const std::string file = WriteTemp("sweep-hole.yaml", kHole);
+  const std::string dir = FreshDir("sweep-huge");
+  std::vector<std::string> values;
+  for (int k = 0; k < 200; ++k) values.push_back(std::to_string(0.05 + 0.0001 * k));
+  try {
+    WriteScenarioSweep(file, {{"terrain.0.depth", values}, {"start.x", values}}, dir);
+    ADD_FAILURE() << "wrote 40000 variants";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("at most 10000 combinations in all, got 40000"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_FALSE(fs::exists(dir));
+  EXPECT_EQ(WriteScenarioSweep(file, {{"terrain.0.depth", values}}, dir).size(), 200u);
+}
+
 TEST(ScenarioSweep, ParsesKeyEqualsValuesAndRefusesAnythingElse) {
   const SweepAxis axis = ParseSweepAxis("--set", "terrain.0.height=0.1,0.12");
   EXPECT_EQ(axis.key, "terrain.0.height");

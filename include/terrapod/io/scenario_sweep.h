@@ -18,10 +18,14 @@ struct SweepAxis {
 // "KEY=V1,V2,..." -> axis; throws InputError naming `option` for anything else.
 SweepAxis ParseSweepAxis(const std::string& option, const std::string& spec);
 
+// The most variants one sweep writes.
+inline constexpr int kMaxSweepVariants = 10000;
+
 // Writes one file into out_dir for every combination of the axes' values: the scenario with
 // those fields set (missing map keys are added, list indices must exist), its `name` the new
 // file's stem (STEM_KEY-VALUE_...), a robot given as a file made absolute. Each file is read
-// back as a scenario, so a value out of range is an InputError naming the file and field.
+// back as a scenario, so a value out of range is an InputError naming the file and field; more
+// than kMaxSweepVariants combinations are an InputError before anything is written.
 // Returns the paths written, in order.
 std::vector<std::string> WriteScenarioSweep(const std::string& scenario_file,
                                             const std::vector<SweepAxis>& axes,

@@ -59,11 +59,8 @@ TerrainMap::TerrainMap(const std::vector<TerrainFeature>& features, std::uint64_
     if (f.type == Type::kCliff) cliff_x_ = std::min(f.x, cliff_x_.value_or(f.x));
     if (f.type != Type::kRough) continue;
     if (!(f.cell > 0)) Fail(f, "cell must be > 0");
-    RoughCells r{f.x_range.x(), f.x_range.y(), -kRoughHalfWidth, kRoughHalfWidth, f.cell, 0, 0, {}};
-    if (f.y_range) {
-      r.y0 = f.y_range->x();
-      r.y1 = f.y_range->y();
-    }
+    const Eigen::Vector2d y = RoughYRange(f);
+    RoughCells r{f.x_range.x(), f.x_range.y(), y.x(), y.y(), f.cell, 0, 0, {}};
     const Eigen::Vector2d grid = RoughCellGrid(f);
     if (grid.prod() > kMaxRoughCells) Fail(f, "more than 10^7 cells");
     r.nx = static_cast<int>(grid.x());

@@ -65,12 +65,16 @@ inline constexpr double kRoughHalfWidth = 10.0;  // m
 // The most cells a rough feature may have: each is a random height held in memory.
 inline constexpr double kMaxRoughCells = 1e7;
 
+// The y range a rough feature covers: its own, or the whole width.
+inline Eigen::Vector2d RoughYRange(const TerrainFeature& f) {
+  return f.y_range.value_or(Eigen::Vector2d(-kRoughHalfWidth, kRoughHalfWidth));
+}
+
 // How many cells a rough feature has along x and along y.
 inline Eigen::Vector2d RoughCellGrid(const TerrainFeature& f) {
-  const double y0 = f.y_range ? f.y_range->x() : -kRoughHalfWidth;
-  const double y1 = f.y_range ? f.y_range->y() : kRoughHalfWidth;
+  const Eigen::Vector2d y = RoughYRange(f);
   return Eigen::Vector2d(std::max(0.0, std::ceil((f.x_range.y() - f.x_range.x()) / f.cell)),
-                         std::max(0.0, std::ceil((y1 - y0) / f.cell)));
+                         std::max(0.0, std::ceil((y.y() - y.x()) / f.cell)));
 }
 
 // The most tiles a soft feature may be cut into: each is a body of the simulation.

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <numeric>
 #include <set>
 
 #include "sim/result_json.h"
@@ -141,7 +142,12 @@ std::string RunsCsv(const std::vector<BenchRun>& runs) {
   std::string text =
       "file,family,difficulty,robot,controller,seed,outcome,success,fell,stuck,goal_time_s,"
       "sim_time_s,distance_m,mean_speed_m_s,mean_speed_bl_s,min_stability_margin_m,"
-      "rule1_violations,rule1_commanded_violations,joint_limit_hits,start\n";
+      "rule1_violations,rule1_commanded_violations,joint_limit_hits,yaw_change_deg,"
+      "foothold_searches,foothold_failures,skips,start\n";
+  // per run, the legs' counts summed (results.json has them per leg)
+  const auto total = [](const RunMetrics& m, const std::array<int, kMaxLegs>& counts) {
+    return std::to_string(std::accumulate(counts.begin(), counts.begin() + m.leg_count, 0));
+  };
   for (const BenchRun& run : runs) {
     const RunMetrics& m = run.result.metrics;
     const BenchCase& c = run.bench_case;
@@ -157,7 +163,9 @@ std::string RunsCsv(const std::vector<BenchRun>& runs) {
                  : "") +
             "," + std::to_string(m.rule1_violations) + "," +
             std::to_string(m.rule1_commanded_violations) + "," +
-            std::to_string(m.joint_limit_hits) + "," + std::to_string(c.start) + "\n";
+            std::to_string(m.joint_limit_hits) + "," + Format("%.1f", m.yaw_change * 180.0 / M_PI) +
+            "," + total(m, m.foothold_searches) + "," + total(m, m.foothold_failures) + "," +
+            total(m, m.skips) + "," + std::to_string(c.start) + "\n";
   }
   return text;
 }

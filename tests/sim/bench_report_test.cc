@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <sstream>
 
 namespace terrapod::sim {
@@ -133,6 +134,27 @@ TEST(BenchReport, TheCsvHasOneRowPerRunWithItsOutcome) {
   EXPECT_EQ(lines[0].rfind("file,family,difficulty,robot,controller", 0), 0u);
   EXPECT_NE(lines[4].find(",fixed-tripod,0,fell,"), std::string::npos) << lines[4];
   EXPECT_NE(lines[7].find(",terrapod,0,error,"), std::string::npos) << lines[7];
+}
+
+// A driving run's outcome without results.json: how far it turned, and its legs' foothold
+// searches, failures and skips summed.
+TEST(BenchReport, TheCsvHasTheTurnAndTheFootholdCountsOfEachRun) {
+  BenchRun run = MakeRun("driving", 1, "terrapod", Outcome::kSuccess);
+  RunMetrics& m = run.result.metrics;
+  m.leg_count = 6;
+  m.yaw_change = -M_PI / 2;
+  m.foothold_searches = {2, 1, 0, 0, 0, 4};
+  m.foothold_failures = {1, 0, 0, 0, 0, 2};
+  m.skips = {0, 3, 0, 0, 0, 0};
+  m.foothold_failures[6] = 9;  // past the robot's legs: not counted
+  std::istringstream in(RunsCsv({run}));
+  std::string header, row;
+  std::getline(in, header);
+  std::getline(in, row);
+  EXPECT_NE(header.find(",yaw_change_deg,foothold_searches,foothold_failures,skips,start"),
+            std::string::npos)
+      << header;
+  EXPECT_NE(row.find(",-90.0,7,3,3,0"), std::string::npos) << row;
 }
 
 TEST(BenchReport, TheJsonHoldsEveryRunAndSummary) {

@@ -60,6 +60,8 @@ constexpr Range kSupportFraction{.lo = 0, .hi = 1, .open_lo = true};
 constexpr Range kSearchStep{.lo = 0, .hi = 0.2, .open_lo = true};
 constexpr Range kExtremeDescent{.lo = 0, .hi = 0.2};
 constexpr Range kExtremeTilt{.lo = 0, .hi = 0.5};
+constexpr Range kExtremeRate{.lo = 0, .hi = 1, .open_lo = true};  // m/s and rad/s
+constexpr Range kObstacleHold{.lo = 0, .hi = 60};
 constexpr Range kCollisionLag{.lo = 0.002, .hi = 0.05};
 constexpr Range kSkipPatience{.lo = 0.1, .hi = 600};
 constexpr Range kTrialDepth{.lo = 0.01, .hi = 1};  // 1 m: no foothold is ever on trial
@@ -392,7 +394,8 @@ TerrainConfig ReadTerrainLevel(const YamlReader& map, TerrainConfig config) {
                   "support_fraction", "descent_speed", "search_step", "search_positions",
                   "extreme_descent", "extreme_tilt", "collision_lag", "paused_step_descent_speed",
                   "paused_step_descent_high_factor", "trial_depth", "sink_depth",
-                  "deep_foothold_readings", "skip_patience"});
+                  "deep_foothold_readings", "skip_patience", "extreme_rate", "obstacle_raise",
+                  "obstacle_tilt", "obstacle_hold"});
   // clang-format on
   config.support_fraction =
       Checked(map, "support_fraction", kSupportFraction, "", config.support_fraction);
@@ -408,6 +411,12 @@ TerrainConfig ReadTerrainLevel(const YamlReader& map, TerrainConfig config) {
   config.extreme_descent =
       Checked(map, "extreme_descent", kExtremeDescent, "m", config.extreme_descent);
   config.extreme_tilt = Checked(map, "extreme_tilt", kExtremeTilt, "rad", config.extreme_tilt);
+  config.extreme_rate = Checked(map, "extreme_rate", kExtremeRate, "m/s", config.extreme_rate);
+  // a body contact's raise and tilt are a body displacement as the extreme situations' are
+  config.obstacle_raise =
+      Checked(map, "obstacle_raise", kExtremeDescent, "m", config.obstacle_raise);
+  config.obstacle_tilt = Checked(map, "obstacle_tilt", kExtremeTilt, "rad", config.obstacle_tilt);
+  config.obstacle_hold = Checked(map, "obstacle_hold", kObstacleHold, "s", config.obstacle_hold);
   config.collision_lag = Checked(map, "collision_lag", kCollisionLag, "m", config.collision_lag);
   config.trial_depth = Checked(map, "trial_depth", kTrialDepth, "m", config.trial_depth);
   config.sink_depth = Checked(map, "sink_depth", kSinkDepth, "m", config.sink_depth);

@@ -275,7 +275,8 @@ TEST(ScenarioFile, TheTerrainLevelAndMovementNumbersAreRead) {
             "search_step: 0.03, search_positions: 4, extreme_descent: 0, "
             "extreme_tilt: 0.12, collision_lag: 0.01, paused_step_descent_speed: 0.06, "
             "paused_step_descent_high_factor: 1.5, trial_depth: 0.08, "
-            "deep_foothold_readings: 5, skip_patience: 5, sink_depth: 0.05}\n"
+            "deep_foothold_readings: 5, skip_patience: 5, sink_depth: 0.05, extreme_rate: 0.04, "
+            "obstacle_raise: 0.035, obstacle_tilt: 0.15, obstacle_hold: 4}\n"
             "movement: {stroke: 0.08, turn_stroke: 0.03, step_height: 0.04, "
             "lift_before_swing: 0.25, step_speed: 0.5, latch_support: false, "
             "hold_waiting_legs: true}\n");
@@ -292,6 +293,10 @@ TEST(ScenarioFile, TheTerrainLevelAndMovementNumbersAreRead) {
   EXPECT_EQ(s.terrain_level.deep_foothold_readings, 5);
   EXPECT_EQ(s.terrain_level.skip_patience, 5.0);
   EXPECT_EQ(s.terrain_level.sink_depth, 0.05);
+  EXPECT_EQ(s.terrain_level.extreme_rate, 0.04);
+  EXPECT_EQ(s.terrain_level.obstacle_raise, 0.035);
+  EXPECT_EQ(s.terrain_level.obstacle_tilt, 0.15);
+  EXPECT_EQ(s.terrain_level.obstacle_hold, 4.0);
   EXPECT_TRUE(s.terrain_level.foothold_search);  // the switches keep their defaults
   EXPECT_EQ(s.movement.stroke, 0.08);
   EXPECT_EQ(s.movement.turn_stroke, 0.03);
@@ -376,6 +381,10 @@ TEST(ScenarioFileRejects, TerrainLevelAndMovementNumbersOutOfRange) {
       {"terrain_level: {trial_depth: 2}", "terrain_level.trial_depth"},
       {"terrain_level: {sink_depth: -0.01}", "terrain_level.sink_depth"},
       {"terrain_level: {sink_depth: .nan}", "terrain_level.sink_depth"},
+      {"terrain_level: {extreme_rate: 0}", "terrain_level.extreme_rate"},
+      {"terrain_level: {obstacle_raise: 0.3}", "terrain_level.obstacle_raise"},
+      {"terrain_level: {obstacle_tilt: -0.1}", "terrain_level.obstacle_tilt"},
+      {"terrain_level: {obstacle_hold: .inf}", "terrain_level.obstacle_hold"},
       {"terrain_level: {deep_foothold_readings: 1}", "terrain_level.deep_foothold_readings"},
       {"terrain_level: {deep_foothold_readings: 101}", "terrain_level.deep_foothold_readings"},
       {"terrain_level: {deep_foothold_readings: 3.5}", "terrain_level.deep_foothold_readings"},

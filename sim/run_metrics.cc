@@ -34,6 +34,32 @@ std::array<bool, kMaxLegs> FeetOnGround(const World& world) {
   return on;
 }
 
+std::array<bool, kMaxLegs> LinksOnGround(const World& world) {
+  const mjModel* m = world.model();
+  const mjData* d = world.data();
+  const int robot_root = m->body_rootid[world.torso_body()];
+  std::array<bool, kMaxLegs> on{};
+  for (int c = 0; c < d->ncon; ++c) {
+    const mjContact& contact = d->contact[c];
+    if (contact.dist > 0) continue;  // within the margin, not touching
+    for (int i = 0; i < world.robot().leg_count; ++i) {
+      const LegIndices& leg = world.leg(i);
+      for (int j = 0; j < world.robot().legs[i].joint_count; ++j) {
+        const int g = leg.geom[j];
+        if (contact.geom1 != g && contact.geom2 != g) continue;
+        const int other = contact.geom1 == g ? contact.geom2 : contact.geom1;
+        if (m->body_rootid[m->geom_bodyid[other]] == robot_root) continue;
+        const int site = leg.foot_site;
+        const mjtNum* foot = d->site_xpos + 3 * site;
+        const double dx = contact.pos[0] - foot[0], dy = contact.pos[1] - foot[1],
+                     dz = contact.pos[2] - foot[2];
+        on[i] = on[i] || std::sqrt(dx * dx + dy * dy + dz * dz) > m->site_size[3 * site];
+      }
+    }
+  }
+  return on;
+}
+
 double StabilityMargin(const std::vector<Vec2>& points, const Vec2& c) {
   if (points.empty()) return -std::numeric_limits<double>::infinity();
   // convex hull, counter-clockwise (Andrew's monotone chain)

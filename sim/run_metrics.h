@@ -53,6 +53,11 @@ struct RunMetrics {
 // Whether each foot touches the ground now, from the simulation.
 std::array<bool, kMaxLegs> FeetOnGround(const World& world);
 
+// Whether each leg touches the ground (or anything else not of the robot) now with one of its
+// links away from its foot, outside the foot's touch sensor: a leg resting on its shin, which
+// its joint loads read as a foot on the ground.
+std::array<bool, kMaxLegs> LinksOnGround(const World& world);
+
 // Signed distance from point c to the edge of the convex hull of the points (positive inside;
 // for fewer than 3 points, minus the distance to the segment or point). -infinity if none.
 double StabilityMargin(const std::vector<Eigen::Vector2d>& points, const Eigen::Vector2d& c);

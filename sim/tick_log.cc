@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstring>
 
+#include "sim/run_metrics.h"
 #include "terrapod/io/input_error.h"
 #include "terrapod/terrain/foot_support.h"
 #include "terrapod/terrain/terrain_state.h"
@@ -23,6 +24,31 @@ const char* SupportName(Support support) {
   return "unknown";
 }
 
+const char* ModeName(LegTerrainMode mode) {
+  switch (mode) {
+    case LegTerrainMode::kSupport:
+      return "support";
+    case LegTerrainMode::kDescend:
+      return "descend";
+    case LegTerrainMode::kSearch:
+      return "search";
+    case LegTerrainMode::kFailed:
+      return "failed";
+    case LegTerrainMode::kShift:
+      break;
+  }
+  return "shift";
+}
+
+// what the terrain level holds of the leg's last foothold: on trial, watched for sinking, or
+// failed and owed a lift back onto the foothold its step left
+const char* FootholdName(const LegTerrainState& leg) {
+  if (leg.awaits_lift_back) return "lift_back";
+  if (leg.on_trial) return "trial";
+  if (leg.watched) return "watched";
+  return "-";
+}
+
 }  // namespace
 
 TickLog::TickLog(const std::string& path, const RobotModel& robot)
@@ -36,6 +62,7 @@ TickLog::TickLog(const std::string& path, const RobotModel& robot)
     for (int j = 0; j < kMaxJointsPerLeg; ++j) out_ << "," << l << "q" << j;
     for (int j = 0; j < kMaxJointsPerLeg; ++j) out_ << "," << l << "load" << j;
     out_ << "," << l << "support," << l << "foot_x," << l << "foot_y," << l << "foot_z";
+    out_ << "," << l << "mode," << l << "search," << l << "foothold," << l << "link_contact";
   }
   // the terrain level's body positioning, one bias per mechanism and degree of freedom
   for (const char* mechanism : {"slope", "obstacle", "extreme"}) {
@@ -63,6 +90,7 @@ void TickLog::Write(const TickView& tick) {
   out_ << tick.t << "," << p[0] << "," << p[1] << "," << p[2] << "," << std::atan2(R[3], R[0])
        << "," << std::asin(-R[6]) << "," << std::atan2(R[7], R[8]);
   const std::array<bool, kMaxLegs>& on = tick.feet_down;
+  const std::array<bool, kMaxLegs> links = LinksOnGround(tick.world);
   for (int i = 0; i < leg_count_; ++i) {
     const Vec3& target = tick.state.command.feet.p_BF[i];
     out_ << "," << ToString(tick.state.phase[i]) << "," << (on[i] ? 1 : 0) << "," << target.x()
@@ -78,8 +106,11 @@ void TickLog::Write(const TickView& tick) {
     }
     // what the controller believes of the foot, next to where it really is
     const mjtNum* foot = d->site_xpos + 3 * tick.world.leg(i).foot_site;
-    out_ << "," << SupportName(tick.state.terrain.legs[i].support) << "," << foot[0] << ","
-         << foot[1] << "," << foot[2];
+    const LegTerrainState& leg = tick.state.terrain.legs[i];
+    out_ << "," << SupportName(leg.support) << "," << foot[0] << "," << foot[1] << "," << foot[2];
+    // the terrain level's own state of the leg, and whether it rests on a link (ground truth)
+    out_ << "," << ModeName(leg.mode) << "," << (leg.searching ? leg.search_index : 0) << ","
+         << FootholdName(leg) << "," << (links[i] ? 1 : 0);
   }
   const TerrainState& terrain = tick.state.terrain;
   for (const Vec6* bias : {&terrain.slope_bias, &terrain.obstacle_bias, &terrain.extreme_bias}) {

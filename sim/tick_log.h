@@ -1,8 +1,10 @@
 // The CSV log of a run, one row per control tick: time, body pose (world frame, m and rad, yaw
 // pitch roll as Rz Ry Rx), then per leg its phase, whether its foot touches the ground, its
 // foot target (body frame, m), its joint angles (rad) and loads (N m), the support the terrain
-// level read and where the foot really is (world frame). Then the terrain level's body biases,
-// and last the holder of each token of the movement level's ring. Columns in docs/results.md.
+// level read and where the foot really is (world frame), the terrain level's mode of the leg,
+// its search position and foothold state, and whether a link of the leg, not its foot, touches
+// the ground. Then the terrain level's body biases, and last the holder of each token of the
+// movement level's ring. Columns in docs/results.md.
 #pragma once
 
 #include <fstream>

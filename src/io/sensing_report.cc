@@ -20,11 +20,13 @@ std::string Row(const std::string& name, const SensingCounts& c) {
   const long loaded = c.loaded_on + c.loaded_off;
   const long unloaded = c.unloaded_on + c.unloaded_off;
   const long unknown = c.unknown_on + c.unknown_off;
+  const std::string on_link =
+      c.has_link_contact ? Percent(c.loaded_off_on_link, c.loaded_off) : std::string("-");
   char text[200];
-  std::snprintf(text, sizeof text, "%-5s %8ld %8s %9s %8s %13s %15s %12s\n", name.c_str(), c.ticks,
-                Percent(loaded, c.ticks).c_str(), Percent(unloaded, c.ticks).c_str(),
+  std::snprintf(text, sizeof text, "%-5s %8ld %8s %9s %8s %13s %10s %15s %12s\n", name.c_str(),
+                c.ticks, Percent(loaded, c.ticks).c_str(), Percent(unloaded, c.ticks).c_str(),
                 Percent(unknown, c.ticks).c_str(), Percent(c.loaded_off, loaded).c_str(),
-                Percent(c.unloaded_on, unloaded).c_str(),
+                on_link.c_str(), Percent(c.unloaded_on, unloaded).c_str(),
                 Percent(c.supporting_off, c.supporting).c_str());
   return text;
 }
@@ -41,6 +43,8 @@ SensingCounts& SensingCounts::operator+=(const SensingCounts& o) {
   unknown_off += o.unknown_off;
   supporting += o.supporting;
   supporting_off += o.supporting_off;
+  loaded_off_on_link += o.loaded_off_on_link;
+  has_link_contact = has_link_contact || o.has_link_contact;
   return *this;
 }
 
@@ -54,17 +58,18 @@ SensingReport ReadSensingReport(const std::string& path) {
                      "none");
   }
   struct Columns {
-    int support, contact, phase;
+    int support, contact, phase, link_contact;  // link_contact -1 in an older log
   };
   std::vector<Columns> columns(legs);
   for (int i = 0; i < legs; ++i) {
     const std::string l = "leg" + std::to_string(i + 1) + "_";
     const std::string expected = "a " + l + "contact and a " + l + "phase column";
     columns[i] = {table.Column(l + "support"), table.RequireColumn(l + "contact", expected),
-                  table.RequireColumn(l + "phase", expected)};
+                  table.RequireColumn(l + "phase", expected), table.Column(l + "link_contact")};
   }
   SensingReport report;
   report.legs.resize(legs);
+  for (int i = 0; i < legs; ++i) report.legs[i].has_link_contact = columns[i].link_contact >= 0;
   for (std::size_t r = 0; r < table.rows.size(); ++r) {
     for (int i = 0; i < legs; ++i) {
       const std::string& reading = table.rows[r][columns[i].support];
@@ -79,6 +84,13 @@ SensingReport ReadSensingReport(const std::string& path) {
       ++c.ticks;
       if (reading == "loaded") {
         ++(on ? c.loaded_on : c.loaded_off);
+        if (!on && columns[i].link_contact >= 0) {
+          const std::string& link = table.rows[r][columns[i].link_contact];
+          if (link != "0" && link != "1") {
+            throw InputError(path, where + "link_contact", "0 or 1", link);
+          }
+          c.loaded_off_on_link += link == "1";
+        }
       } else if (reading == "unloaded") {
         ++(on ? c.unloaded_on : c.unloaded_off);
       } else if (reading == "unknown") {
@@ -99,15 +111,18 @@ SensingReport ReadSensingReport(const std::string& path) {
 
 std::string FormatSensingReport(const SensingReport& report) {
   std::string text =
-      "leg      ticks   loaded  unloaded  unknown  false loaded  false unloaded  support off\n";
+      "leg      ticks   loaded  unloaded  unknown  false loaded  on a link  false unloaded  "
+      "support "
+      "off\n";
   for (std::size_t i = 0; i < report.legs.size(); ++i) {
     text += Row(std::to_string(i + 1), report.legs[i]);
   }
   text += Row("all", report.all);
   text +=
       "(loaded, unloaded, unknown: share of the ticks; false loaded: of the loaded readings, the "
-      "foot off the ground;\n false unloaded: of the unloaded ones, the foot on it; support off: "
-      "of the ticks the leg was held as supporting, the foot off the ground)\n";
+      "foot off the ground;\n on a link: of those, the leg resting on a link (its shin) instead; "
+      "false unloaded: of the unloaded ones, the foot on it;\n support off: of the ticks the leg "
+      "was held as supporting, the foot off the ground)\n";
   return text;
 }
 

@@ -41,11 +41,41 @@ TEST(SensingReport, PrintsTheSharesPerLegAndForAll) {
   const std::string text = FormatSensingReport(ReadSensingReport(WriteTemp("sensing.csv", kLog)));
   // leg 1: 40% loaded, 20% unloaded, 40% unknown; half its loaded readings false, all of its
   // unloaded ones; a third of its supporting ticks off the ground
-  EXPECT_NE(text.find("1            5    40.0%     20.0%    40.0%         50.0%          100.0%"
-                      "        33.3%"),
+  // (the log has no link contact columns: "-" for the legs on a link)
+  EXPECT_NE(text.find("1            5    40.0%     20.0%    40.0%         50.0%          -"
+                      "          100.0%        33.3%"),
             std::string::npos)
       << text;
   EXPECT_NE(text.find("all         10    70.0%"), std::string::npos) << text;
+}
+
+// one leg, four ticks read loaded: the foot down, then off the ground three times, twice of
+// them with the leg resting on a link (its shin)
+constexpr const char* kLinkLog =
+    "time,leg1_phase,leg1_contact,leg1_support,leg1_link_contact\n"
+    "0.01,support,1,loaded,0\n"
+    "0.02,support,0,loaded,1\n"
+    "0.03,support,0,loaded,0\n"
+    "0.04,support,0,loaded,1\n";
+
+TEST(SensingReport, CountsTheFalseLoadedReadingsOfALegOnALink) {
+  const SensingReport report = ReadSensingReport(WriteTemp("link.csv", kLinkLog));
+  const SensingCounts& leg1 = report.legs[0];
+  EXPECT_TRUE(leg1.has_link_contact);
+  EXPECT_EQ(leg1.loaded_off, 3);
+  EXPECT_EQ(leg1.loaded_off_on_link, 2);
+  const std::string text = FormatSensingReport(report);
+  EXPECT_NE(text.find("75.0%      66.7%"), std::string::npos) << text;
+  // a link contact cell that is not 0 or 1 is named
+  try {
+    ReadSensingReport(WriteTemp("badlink.csv",
+                                "time,leg1_phase,leg1_contact,leg1_support,leg1_link_contact\n"
+                                "0.1,support,0,loaded,yes\n"));
+    FAIL() << "a bad link contact was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("row 2, leg1_link_contact"), std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(SensingReport, RejectsALogWithoutTheColumnsOrWithABadCell) {

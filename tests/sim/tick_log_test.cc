@@ -29,8 +29,9 @@ TEST(TickLog, SaysWhereTheFeetAreWhatTheLevelReadsAndHowTheBodyIsBiased) {
     RunScenario(scenario, [&](const TickView& tick) { log.Write(tick); });
   }
   const CsvTable table = ReadCsvTable(path);  // every row as many cells as the header
-  for (const char* name : {"leg1_support", "leg6_foot_x", "leg6_foot_z", "slope_bias_x",
-                           "obstacle_bias_z", "extreme_bias_roll", "token_1_3"}) {
+  for (const char* name :
+       {"leg1_support", "leg6_foot_x", "leg6_foot_z", "leg1_mode", "leg6_search", "leg6_foothold",
+        "leg6_link_contact", "slope_bias_x", "obstacle_bias_z", "extreme_bias_roll", "token_1_3"}) {
     EXPECT_GE(table.Column(name), 0) << name;
   }
   EXPECT_EQ(table.header.back(), "token_2_1");  // the tokens stay last
@@ -47,6 +48,12 @@ TEST(TickLog, SaysWhereTheFeetAreWhatTheLevelReadsAndHowTheBodyIsBiased) {
     const std::string l = "leg" + std::to_string(i) + "_";
     EXPECT_EQ(cell(l + "support"), "loaded") << l;
     EXPECT_EQ(cell(l + "contact"), "1") << l;
+    // standing: held on the ground by the terrain level, no search, no foothold stepped onto,
+    // and the leg on its foot, not on a link
+    EXPECT_EQ(cell(l + "mode"), "support") << l;
+    EXPECT_EQ(cell(l + "search"), "0") << l;
+    EXPECT_EQ(cell(l + "foothold"), "-") << l;
+    EXPECT_EQ(cell(l + "link_contact"), "0") << l;
     const double surface = (value(l + "foot_x") - slope_start) * std::tan(angle);
     EXPECT_NEAR(value(l + "foot_z"), surface + foot_radius / std::cos(angle), 0.01) << l;
   }
@@ -62,6 +69,39 @@ TEST(TickLog, SaysWhereTheFeetAreWhatTheLevelReadsAndHowTheBodyIsBiased) {
   EXPECT_EQ(sensing.all.ticks, rows * robot.leg_count);
   EXPECT_LT(sensing.all.loaded_off, 0.01 * loaded);
   EXPECT_GT(loaded, sensing.all.ticks / 2);
+}
+
+// A box's edge under genghis2's middle left shin (the box 6 cm high, its edge 2.5 cm inside the
+// reference foot's line): ground accommodation lowers the leg until its joint loads read
+// support, which the shin on the edge gives before the foot reaches the floor. The log says so
+// (the leg on a link, its foot off the ground), and so does the sensing report: every false
+// loaded reading of that leg is the shin. The other feet are down. The load sensing cannot tell
+// a shin from a foot (docs/walking-experiments.md, "Twenty-ninth session").
+TEST(TickLog, SaysWhenALegRestsOnALinkInsteadOfItsFoot) {
+  Scenario scenario = LoadShippedScenario("terrain-adaptation/step-under-leg-genghis2");
+  scenario.duration = 8.0;
+  ASSERT_EQ(scenario.terrain.size(), 1u);
+  scenario.terrain[0].center = Eigen::Vector2d(0.0, 0.085);
+  scenario.terrain[0].size = Eigen::Vector2d(0.10, 0.10);
+  scenario.terrain[0].height = 0.06;
+  const std::string path = ::testing::TempDir() + "tick_log_link_test.csv";
+  {
+    TickLog log(path, LoadRobotFile(scenario.robot_file));
+    RunScenario(scenario, [&](const TickView& tick) { log.Write(tick); });
+  }
+  const CsvTable table = ReadCsvTable(path);
+  const std::vector<std::string>& last = table.rows.back();
+  auto cell = [&](const std::string& name) { return last.at(table.RequireColumn(name, name)); };
+  for (int i = 1; i <= 6; ++i) {
+    const std::string l = "leg" + std::to_string(i) + "_";
+    EXPECT_EQ(cell(l + "support"), "loaded") << l;
+    EXPECT_EQ(cell(l + "contact"), i == 3 ? "0" : "1") << l;
+    EXPECT_EQ(cell(l + "link_contact"), i == 3 ? "1" : "0") << l;
+  }
+  const SensingCounts& middle_left = ReadSensingReport(path).legs[2];
+  ASSERT_TRUE(middle_left.has_link_contact);
+  EXPECT_GT(middle_left.loaded_off, 300);  // most of the 8 s
+  EXPECT_EQ(middle_left.loaded_off_on_link, middle_left.loaded_off);
 }
 
 // At a wall, the driving module on: the log shows the whiskers touching, the driving module

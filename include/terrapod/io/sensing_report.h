@@ -19,6 +19,10 @@ struct SensingCounts {
   // ticks the controller held the leg as supporting, and those of them with the foot off the
   // ground
   long supporting = 0, supporting_off = 0;
+  // of the loaded readings with the foot off the ground, those with a link of the leg on the
+  // ground instead (a leg resting on its shin), when the log has legN_link_contact columns
+  long loaded_off_on_link = 0;
+  bool has_link_contact = false;
 
   SensingCounts& operator+=(const SensingCounts& other);
 };
@@ -32,8 +36,9 @@ struct SensingReport {
 SensingReport ReadSensingReport(const std::string& path);
 
 // A table, one row per leg and one for all: the share of ticks of each reading, the false
-// readings (loaded with the foot off the ground, unloaded with it on), and the supporting ticks
-// with the foot off the ground.
+// readings (loaded with the foot off the ground, unloaded with it on), the false loaded ones
+// with the leg resting on a link (when the log says), and the supporting ticks with the foot off
+// the ground.
 std::string FormatSensingReport(const SensingReport& report);
 
 }  // namespace terrapod

@@ -71,7 +71,7 @@ TEST(TickLog, SaysWhereTheFeetAreWhatTheLevelReadsAndHowTheBodyIsBiased) {
   EXPECT_GT(loaded, sensing.all.ticks / 2);
 }
 
-// A box's edge under genghis2's middle left shin (the box 6 cm high, its edge 2.5 cm inside the
+// A box's edge under genghis2's middle left shin (the box 6 cm high, its edge 1.5 cm inside the
 // reference foot's line): ground accommodation lowers the leg until its joint loads read
 // support, which the shin on the edge gives before the foot reaches the floor. The log says so
 // (the leg on a link, its foot off the ground), and so does the sensing report: every false

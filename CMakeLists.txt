@@ -67,7 +67,8 @@ target_link_libraries(terrapod_baseline PUBLIC terrapod_model)
 add_library(terrapod_io src/io/input_error.cc src/io/input_file.cc src/io/yaml_reader.cc
   src/io/robot_file.cc
   src/io/scenario.cc src/io/scenario_file.cc src/io/csv_table.cc src/io/gait_diagram.cc
-  src/io/sensing_report.cc src/io/scenario_sweep.cc src/io/expectation_reader.cc)
+  src/io/sensing_report.cc src/io/leg_events.cc src/io/scenario_sweep.cc
+  src/io/expectation_reader.cc)
 target_link_libraries(terrapod_io PUBLIC terrapod_controller terrapod_model PRIVATE yaml-cpp)
 target_compile_definitions(terrapod_io PUBLIC TERRAPOD_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 

@@ -16,7 +16,7 @@ terrapod_test(posture_tests unit posture/rigid_transform_test.cc posture/posture
   posture/optimal_posture_test.cc posture/balances_test.cc posture/two_joint_balances_test.cc
   posture/step_groups_test.cc)
 terrapod_test(io_tests unit io/robot_file_test.cc io/scenario_file_test.cc
-  io/gait_diagram_test.cc io/sensing_report_test.cc io/scenario_sweep_test.cc
+  io/gait_diagram_test.cc io/sensing_report_test.cc io/leg_events_test.cc io/scenario_sweep_test.cc
   io/expectation_reader_test.cc)
 terrapod_test(terrain_tests unit terrain/foothold_search_test.cc terrain/foothold_trial_test.cc
               terrain/deep_foothold_test.cc terrain/shift_landing_test.cc
@@ -58,6 +58,9 @@ set_tests_properties(cli.gait_rejects.missing-log PROPERTIES LABELS scenario)
 add_test(NAME cli.sensing_rejects.missing-log
   COMMAND ${expect} "no-such-log.csv" $<TARGET_FILE:terrapod> sensing no-such-log.csv)
 set_tests_properties(cli.sensing_rejects.missing-log PROPERTIES LABELS scenario)
+add_test(NAME cli.events_rejects.missing-log
+  COMMAND ${expect} "no-such-log.csv" $<TARGET_FILE:terrapod> events no-such-log.csv)
+set_tests_properties(cli.events_rejects.missing-log PROPERTIES LABELS scenario)
 # a robot outside the sizes the defaults were tuned on is told how they are scaled for it (its
 # stroke, 0.625 x 6 cm, then kept within 0.8 of its feet's reach)
 add_test(NAME cli.robot.prints_size_scale COMMAND $<TARGET_FILE:terrapod> robot hexapod3-small)

@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
   terrapod::cli::AddRunCommand(app);
   terrapod::cli::AddGaitCommand(app);
   terrapod::cli::AddSensingCommand(app);
+  terrapod::cli::AddEventsCommand(app);
   terrapod::cli::AddSweepCommand(app);
   terrapod::cli::AddBenchCommand(app);
   terrapod::cli::AddViewCommand(app);

@@ -19,6 +19,7 @@ void AddPostureCommand(CLI::App& app);
 void AddRunCommand(CLI::App& app);
 void AddGaitCommand(CLI::App& app);
 void AddSensingCommand(CLI::App& app);
+void AddEventsCommand(CLI::App& app);
 void AddBenchCommand(CLI::App& app);
 void AddViewCommand(CLI::App& app);
 void AddRecordCommand(CLI::App& app);

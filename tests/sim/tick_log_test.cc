@@ -11,6 +11,7 @@
 #include "shipped_scenario.h"
 #include "sim/scenario_runner.h"
 #include "terrapod/io/csv_table.h"
+#include "terrapod/io/leg_events.h"
 #include "terrapod/io/robot_file.h"
 #include "terrapod/io/sensing_report.h"
 
@@ -102,6 +103,45 @@ TEST(TickLog, SaysWhenALegRestsOnALinkInsteadOfItsFoot) {
   ASSERT_TRUE(middle_left.has_link_contact);
   EXPECT_GT(middle_left.loaded_off, 300);  // most of the 8 s
   EXPECT_EQ(middle_left.loaded_off_on_link, middle_left.loaded_off);
+  // and the event list (terrapod events) says how long it rested there, the others not at all
+  const LegEvents events = ReadLegEvents(path);
+  for (int i = 0; i < 6; ++i) {
+    if (i == 2) {
+      EXPECT_GT(events.per_leg[i].on_link, 3.0);
+    } else {
+      EXPECT_EQ(events.per_leg[i].on_link, 0.0) << "leg " << i + 1;
+    }
+  }
+}
+
+// Walking on smooth ground, the event list of the log counts each leg's steps as the movement
+// level does, and lists a landing for every lift but perhaps the last.
+TEST(TickLog, ItsEventsCountTheStepsOfAWalk) {
+  Scenario scenario = LoadShippedScenario("walking/flat-genghis2");
+  scenario.duration = 10.0;
+  const std::string path = ::testing::TempDir() + "tick_log_walk_test.csv";
+  std::array<int, kMaxLegs> steps{};
+  {
+    TickLog log(path, LoadRobotFile(scenario.robot_file));
+    RunScenario(scenario, [&](const TickView& tick) {
+      log.Write(tick);
+      steps = tick.state.steps;
+    });
+  }
+  const LegEvents events = ReadLegEvents(path);
+  ASSERT_EQ(events.per_leg.size(), 6u);
+  for (int i = 0; i < 6; ++i) {
+    EXPECT_GE(steps[i], 3) << "leg " << i + 1;
+    EXPECT_EQ(events.per_leg[i].steps, steps[i]) << "leg " << i + 1;
+    int lifts = 0, landings = 0;
+    for (const LegEvent& e : events.events) {
+      if (e.leg != i + 1) continue;
+      lifts += e.what == "lifts for a step";
+      landings += e.what.rfind("down", 0) == 0;
+    }
+    EXPECT_GE(landings, lifts - 1) << "leg " << i + 1;
+    EXPECT_LE(landings, lifts) << "leg " << i + 1;
+  }
 }
 
 // At a wall, the driving module on: the log shows the whiskers touching, the driving module

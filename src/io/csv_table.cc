@@ -1,6 +1,8 @@
 #include "terrapod/io/csv_table.h"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdlib>
 #include <sstream>
 
 #include "input_file.h"
@@ -25,6 +27,26 @@ int CsvTable::RequireColumn(const std::string& name, const std::string& expected
   const int c = Column(name);
   if (c < 0) throw InputError(path, "header", expected, "no " + name + " column");
   return c;
+}
+
+double CsvTable::Number(std::size_t r, int column) const {
+  const std::string& cell = rows[r][column];
+  char* end = nullptr;
+  const double value = std::strtod(cell.c_str(), &end);
+  if (end == cell.c_str() || *end != '\0' || !std::isfinite(value)) {
+    throw InputError(path, "row " + std::to_string(line[r]) + ", " + header[column], "a number",
+                     cell);
+  }
+  return value;
+}
+
+bool CsvTable::Flag(std::size_t r, int column) const {
+  const std::string& cell = rows[r][column];
+  if (cell != "0" && cell != "1") {
+    throw InputError(path, "row " + std::to_string(line[r]) + ", " + header[column], "0 or 1",
+                     cell);
+  }
+  return cell == "1";
 }
 
 CsvTable ReadCsvTable(const std::string& path) {

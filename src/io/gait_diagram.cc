@@ -58,13 +58,7 @@ GaitLog ReadGaitLog(const std::string& path) {
   log.contact.resize(legs);
   for (std::size_t r = 0; r < table.rows.size(); ++r) {
     const std::vector<std::string>& cells = table.rows[r];
-    char* end = nullptr;
-    const double t = std::strtod(cells[time].c_str(), &end);
-    if (end == cells[time].c_str() || !std::isfinite(t)) {
-      throw InputError(path, "row " + std::to_string(table.line[r]) + ", time", "a number",
-                       cells[time]);
-    }
-    log.time.push_back(t);
+    log.time.push_back(table.Number(r, time));
     for (int i = 0; i < legs; ++i) {
       log.phase[i].push_back(cells[phase[i]]);
       log.contact[i].push_back(contact[i] >= 0 && cells[contact[i]] == "1");

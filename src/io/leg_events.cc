@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 
 #include "terrapod/io/csv_table.h"
 #include "terrapod/io/input_error.h"
@@ -23,49 +22,39 @@ struct LegRow {
   double x = 0.0, z = 0.0;
 };
 
-double Number(const CsvTable& table, std::size_t r, int column, const std::string& name) {
-  const std::string& cell = table.rows[r][column];
-  char* end = nullptr;
-  const double value = std::strtod(cell.c_str(), &end);
-  if (end == cell.c_str() || *end != '\0' || !std::isfinite(value)) {
-    throw InputError(table.path, "row " + std::to_string(table.line[r]) + ", " + name, "a number",
-                     cell);
-  }
-  return value;
-}
-
-bool Flag(const CsvTable& table, std::size_t r, int column, const std::string& name) {
-  const std::string& cell = table.rows[r][column];
-  if (cell != "0" && cell != "1") {
-    throw InputError(table.path, "row " + std::to_string(table.line[r]) + ", " + name, "0 or 1",
-                     cell);
-  }
-  return cell == "1";
-}
-
-LegRow ReadLegRow(const CsvTable& table, std::size_t r, const LegColumns& c, const std::string& l) {
+LegRow ReadLegRow(const CsvTable& table, std::size_t r, const LegColumns& c) {
   LegRow row;
   row.phase = table.rows[r][c.phase];
   row.mode = table.rows[r][c.mode];
   row.foothold = table.rows[r][c.foothold];
-  const double search = Number(table, r, c.search, l + "search");
+  const double search = table.Number(r, c.search);
   if (search < 0 || search != std::floor(search)) {
-    throw InputError(table.path, "row " + std::to_string(table.line[r]) + ", " + l + "search",
+    throw InputError(table.path,
+                     "row " + std::to_string(table.line[r]) + ", " + table.header[c.search],
                      "a whole number, at least 0", table.rows[r][c.search]);
   }
   row.search = static_cast<int>(search);
-  row.contact = Flag(table, r, c.contact, l + "contact");
-  row.on_link = Flag(table, r, c.link_contact, l + "link_contact") && !row.contact;
-  row.x = Number(table, r, c.foot_x, l + "foot_x");
-  row.z = Number(table, r, c.foot_z, l + "foot_z");
+  row.contact = table.Flag(r, c.contact);
+  row.on_link = table.Flag(r, c.link_contact) && !row.contact;
+  row.x = table.Number(r, c.foot_x);
+  row.z = table.Number(r, c.foot_z);
   return row;
 }
 
-// What changed for the leg from one tick to the next, as events. `away` is kept from tick to
-// tick: the leg is off its foothold (stepping, lifted back, searching) until it is down again;
-// a supporting leg's brief descents under ground accommodation are not events.
-void Compare(const LegRow& before, const LegRow& now, double t, int leg, bool& away,
-             LegSummary& sum, std::vector<LegEvent>& out) {
+// What is kept of a leg from one tick to the next.
+struct LegTrack {
+  LegRow before;             // its last row
+  bool away = false;         // off its foothold (stepping, lifted back, searching) until down again
+  double link_since = -1.0;  // s, when its rest on a link began, or -1
+  LegRow link_from;          // the row it began in
+};
+
+// What changed for the leg from one tick to the next, as events. A supporting leg's brief
+// descents under ground accommodation are not events (it is not away).
+void Compare(const LegRow& now, double t, int leg, LegTrack& track, LegSummary& sum,
+             std::vector<LegEvent>& out) {
+  const LegRow& before = track.before;
+  bool& away = track.away;
   auto add = [&](const std::string& what) { out.push_back({t, leg, what, now.x, now.z}); };
   if (now.phase == "lift" && before.phase != "lift") {
     if (before.foothold == "lift_back" || before.mode == "failed") {
@@ -107,13 +96,18 @@ void Compare(const LegRow& before, const LegRow& now, double t, int leg, bool& a
 // A rest on a link shorter than this is a shin brushing the ground as the leg moves.
 constexpr double kShortestRest = 0.1;  // s
 
-void AddRest(int leg, const LegRow& from, double since, double until, bool to_end,
+// Ends the leg's rest on a link at `until`: counted, and listed where it began if it lasted.
+void EndRest(int leg, double until, bool to_end, LegTrack& track, LegSummary& sum,
              std::vector<LegEvent>& out) {
-  if (until - since < kShortestRest) return;
-  char what[96];
-  std::snprintf(what, sizeof what, "rests on a link, foot off the ground, %s%.2f s",
-                to_end ? "to the end: " : "", until - since);
-  out.push_back({since, leg, what, from.x, from.z});
+  const double lasted = until - track.link_since;
+  sum.on_link += lasted;
+  if (lasted >= kShortestRest) {
+    char what[96];
+    std::snprintf(what, sizeof what, "rests on a link, foot off the ground, %s%.2f s",
+                  to_end ? "to the end: " : "", lasted);
+    out.push_back({track.link_since, leg, what, track.link_from.x, track.link_from.z});
+  }
+  track.link_since = -1.0;
 }
 
 }  // namespace
@@ -140,31 +134,23 @@ LegEvents ReadLegEvents(const std::string& path) {
 
   LegEvents result;
   result.per_leg.resize(legs);
-  std::vector<LegRow> before(legs);
-  std::vector<bool> away(legs, false);
-  std::vector<double> link_since(legs, -1.0);
-  std::vector<LegRow> link_from(legs);
+  std::vector<LegTrack> tracks(legs);
   std::string drive_before;
+  double t = 0.0;
   for (std::size_t r = 0; r < table.rows.size(); ++r) {
-    const double t = Number(table, r, time, "time");
+    t = table.Number(r, time);
     for (int i = 0; i < legs; ++i) {
-      const std::string l = "leg" + std::to_string(i + 1) + "_";
-      const LegRow now = ReadLegRow(table, r, columns[i], l);
-      if (r > 0) {
-        bool leg_away = away[i];
-        Compare(before[i], now, t, i + 1, leg_away, result.per_leg[i], result.events);
-        away[i] = leg_away;
+      LegTrack& track = tracks[i];
+      const LegRow now = ReadLegRow(table, r, columns[i]);
+      if (r > 0) Compare(now, t, i + 1, track, result.per_leg[i], result.events);
+      if (now.on_link && track.link_since < 0) {
+        track.link_since = t;
+        track.link_from = now;
       }
-      if (now.on_link && link_since[i] < 0) {
-        link_since[i] = t;
-        link_from[i] = now;
+      if (!now.on_link && track.link_since >= 0) {
+        EndRest(i + 1, t, false, track, result.per_leg[i], result.events);
       }
-      if (!now.on_link && link_since[i] >= 0) {
-        result.per_leg[i].on_link += t - link_since[i];
-        AddRest(i + 1, link_from[i], link_since[i], t, false, result.events);
-        link_since[i] = -1.0;
-      }
-      before[i] = now;
+      track.before = now;
     }
     if (drive >= 0) {
       const std::string& mode = table.rows[r][drive];
@@ -174,11 +160,9 @@ LegEvents ReadLegEvents(const std::string& path) {
       drive_before = mode;
     }
   }
-  const double end = Number(table, table.rows.size() - 1, time, "time");
-  for (int i = 0; i < legs; ++i) {
-    if (link_since[i] < 0) continue;
-    result.per_leg[i].on_link += end - link_since[i];
-    AddRest(i + 1, link_from[i], link_since[i], end, true, result.events);
+  for (int i = 0; i < legs; ++i) {  // rests still going on at the end of the log
+    if (tracks[i].link_since >= 0)
+      EndRest(i + 1, t, true, tracks[i], result.per_leg[i], result.events);
   }
   std::stable_sort(result.events.begin(), result.events.end(),
                    [](const LegEvent& a, const LegEvent& b) { return a.time < b.time; });

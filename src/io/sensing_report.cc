@@ -73,23 +73,15 @@ SensingReport ReadSensingReport(const std::string& path) {
   for (std::size_t r = 0; r < table.rows.size(); ++r) {
     for (int i = 0; i < legs; ++i) {
       const std::string& reading = table.rows[r][columns[i].support];
-      const std::string& contact = table.rows[r][columns[i].contact];
       const std::string where =
           "row " + std::to_string(table.line[r]) + ", leg" + std::to_string(i + 1) + "_";
-      if (contact != "0" && contact != "1") {
-        throw InputError(path, where + "contact", "0 or 1", contact);
-      }
-      const bool on = contact == "1";
+      const bool on = table.Flag(r, columns[i].contact);
       SensingCounts& c = report.legs[i];
       ++c.ticks;
       if (reading == "loaded") {
         ++(on ? c.loaded_on : c.loaded_off);
         if (!on && columns[i].link_contact >= 0) {
-          const std::string& link = table.rows[r][columns[i].link_contact];
-          if (link != "0" && link != "1") {
-            throw InputError(path, where + "link_contact", "0 or 1", link);
-          }
-          c.loaded_off_on_link += link == "1";
+          c.loaded_off_on_link += table.Flag(r, columns[i].link_contact);
         }
       } else if (reading == "unloaded") {
         ++(on ? c.unloaded_on : c.unloaded_off);
@@ -112,8 +104,7 @@ SensingReport ReadSensingReport(const std::string& path) {
 std::string FormatSensingReport(const SensingReport& report) {
   std::string text =
       "leg      ticks   loaded  unloaded  unknown  false loaded  on a link  false unloaded  "
-      "support "
-      "off\n";
+      "support off\n";
   for (std::size_t i = 0; i < report.legs.size(); ++i) {
     text += Row(std::to_string(i + 1), report.legs[i]);
   }

@@ -19,6 +19,10 @@ struct CsvTable {
   // The index of the column called `name`; throws InputError naming the file if there is none,
   // `expected` saying what the header should have.
   int RequireColumn(const std::string& name, const std::string& expected) const;
+  // The cell of row `r` (an index into rows) in `column` as a finite number, or as 0/1; throws
+  // InputError naming the file, the row's line and the column otherwise.
+  double Number(std::size_t r, int column) const;
+  bool Flag(std::size_t r, int column) const;
 };
 
 // Reads `path` (empty lines are skipped); throws InputError naming the file if it cannot be

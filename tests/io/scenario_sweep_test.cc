@@ -48,7 +48,7 @@ TEST(ScenarioSweep, WritesEveryCombinationWithTheFieldsSet) {
 
 TEST(ScenarioSweep, ARobotGivenAsAFileIsStillFoundFromTheNewFolder) {
   const fs::path robot = fs::path(TERRAPOD_SOURCE_DIR) / "robots" / "genghis2.yaml";
-  const fs::path here = fs::path(::testing::TempDir());
+  const fs::path here = fs::path(WriteTemp("sweep-robot.yaml", "")).parent_path();  // its folder
   std::string text = kHole;
   text.replace(text.find("genghis2"), 8, fs::relative(robot, here).string());
   const std::string file = WriteTemp("sweep-robot.yaml", text);
